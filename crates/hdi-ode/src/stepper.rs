@@ -1,0 +1,676 @@
+//! The stepper: owns time, state and event values; one step at a time.
+
+use crate::gill::{gill_step_register_with_derivative, gill_step_with_derivative};
+use crate::{
+    AdaptiveOptions, ErrorNorm, GillForm, Locator, OdeError, Stats, StepControl, StepperOptions,
+    System,
+};
+use nalgebra::SVector;
+
+/// What one call of [`Stepper::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepOutcome {
+    /// The step was taken in full; no event function changed side.
+    Advanced {
+        /// The new time t [s].
+        t: f64,
+    },
+    /// The step stopped just past the earliest crossing of an event function.
+    Event {
+        /// Index of the event function that crossed (the earliest by the final
+        /// bracket's secant estimate when several crossed inside it; all of
+        /// them are in [`Stepper::crossed`]).
+        index: usize,
+        /// The landing time t [s], at most `event_time_tol · h` past the crossing.
+        t: f64,
+    },
+}
+
+/// How a trial step is propagated from its start: one Gill step, or (under
+/// step-doubling control) two half steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Propagation {
+    Single,
+    Doubled,
+}
+
+/// The start point of a trial step, fixed while the step is tried and refined.
+struct Start<const N: usize> {
+    t: f64,
+    y: SVector<f64, N>,
+    q: SVector<f64, N>,
+    f: SVector<f64, N>,
+}
+
+/// A Runge–Kutta–Gill stepper with event location.
+///
+/// It owns t, y (and Gill's register q), the event values at the current point
+/// and the work counters; [`step`](Self::step) takes one step and says whether
+/// it advanced or stopped on an event, so that the caller can switch its
+/// system's discrete state and go on (after
+/// [`refresh_events`](Self::refresh_events)).
+///
+/// No heap is touched after [`new`](Self::new): the event buffers and the
+/// chatter guard's ring are allocated there, once.
+#[derive(Debug, Clone)]
+pub struct Stepper<const N: usize> {
+    t: f64,
+    y: SVector<f64, N>,
+    q: SVector<f64, N>,
+    f: SVector<f64, N>,
+    f_valid: bool,
+    /// Event values at the current point.
+    g: Vec<f64>,
+    /// Scratch: event values at the bracket's ends and at a trial point.
+    g_lo: Vec<f64>,
+    g_hi: Vec<f64>,
+    g_mid: Vec<f64>,
+    /// Which functions crossed in the last step (all false after an advance).
+    crossed: Vec<bool>,
+    /// Ring of the last event times, for the chatter guard.
+    chatter: Vec<f64>,
+    chatter_next: usize,
+    /// Step proposed by the error controller h_next [s] (adaptive only).
+    h_next: f64,
+    options: StepperOptions<N>,
+    stats: Stats,
+}
+
+#[inline]
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Side of a switching function (model.md §9): `true` for g > 0, `false` for g ≤ 0.
+#[inline]
+fn side(g: f64) -> bool {
+    g > 0.0
+}
+
+#[inline]
+fn any_crossed(start: &[f64], end: &[f64]) -> bool {
+    start.iter().zip(end).any(|(&a, &b)| side(a) != side(b))
+}
+
+impl<const N: usize> Stepper<N> {
+    /// A stepper at (t0, y0), with the event functions evaluated there.
+    ///
+    /// # Errors
+    /// An invalid option ([`StepperOptions::validate`]); [`OdeError::InvalidOption`]
+    /// for a non-finite `t0`; [`OdeError::NonFinite`] for a non-finite `y0`
+    /// or event value at the start.
+    pub fn new<S: System<N>>(
+        sys: &S,
+        t0: f64,
+        y0: SVector<f64, N>,
+        options: StepperOptions<N>,
+    ) -> Result<Self, OdeError> {
+        options.validate()?;
+        if !t0.is_finite() {
+            return Err(OdeError::InvalidOption {
+                name: "t0",
+                value: t0,
+                range: "finite",
+            });
+        }
+        if !all_finite(y0.as_slice()) {
+            return Err(OdeError::NonFinite { t: t0 });
+        }
+        let m = sys.event_count();
+        let h_next = match &options.control {
+            StepControl::Fixed => f64::INFINITY,
+            StepControl::Adaptive(a) => a.h_init,
+        };
+        let mut s = Self {
+            t: t0,
+            y: y0,
+            q: SVector::zeros(),
+            f: SVector::zeros(),
+            f_valid: false,
+            g: vec![0.0; m],
+            g_lo: vec![0.0; m],
+            g_hi: vec![0.0; m],
+            g_mid: vec![0.0; m],
+            crossed: vec![false; m],
+            chatter: Vec::with_capacity(options.chatter_max_events),
+            chatter_next: 0,
+            h_next,
+            options,
+            stats: Stats::default(),
+        };
+        if m > 0 {
+            sys.events(t0, &s.y, &mut s.g);
+            s.stats.event_calls += 1;
+            if !all_finite(&s.g) {
+                return Err(OdeError::NonFinite { t: t0 });
+            }
+        }
+        Ok(s)
+    }
+
+    /// Current time t [s].
+    #[inline]
+    #[must_use]
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Current state y.
+    #[inline]
+    #[must_use]
+    pub fn y(&self) -> &SVector<f64, N> {
+        &self.y
+    }
+
+    /// Gill's round-off register q (zero under [`GillForm::Butcher`]).
+    #[inline]
+    #[must_use]
+    pub fn register(&self) -> &SVector<f64, N> {
+        &self.q
+    }
+
+    /// Event function values at the current point.
+    #[inline]
+    #[must_use]
+    pub fn events(&self) -> &[f64] {
+        &self.g
+    }
+
+    /// Indices of the event functions that changed side in the last step
+    /// (empty after an [`StepOutcome::Advanced`]).
+    pub fn crossed(&self) -> impl Iterator<Item = usize> + '_ {
+        self.crossed
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &c)| c.then_some(i))
+    }
+
+    /// Work counters.
+    #[inline]
+    #[must_use]
+    pub fn stats(&self) -> &Stats {
+        &self.stats
+    }
+
+    /// The options the stepper was built with.
+    #[inline]
+    #[must_use]
+    pub fn options(&self) -> &StepperOptions<N> {
+        &self.options
+    }
+
+    /// The error controller's proposal for the next step h_next [s]
+    /// (adaptive control only; +∞ before the first step when `h_init` is +∞).
+    #[must_use]
+    pub fn h_next(&self) -> Option<f64> {
+        match self.options.control {
+            StepControl::Fixed => None,
+            StepControl::Adaptive(_) => Some(self.h_next),
+        }
+    }
+
+    /// The derivative f(t, y) at the current point, if the stepper has it
+    /// cached (it has after [`derivative_or_eval`](Self::derivative_or_eval)
+    /// until the next step or refresh).
+    #[inline]
+    #[must_use]
+    pub fn derivative(&self) -> Option<&SVector<f64, N>> {
+        self.f_valid.then_some(&self.f)
+    }
+
+    /// The derivative f(t, y) at the current point, evaluated (and counted)
+    /// if not cached. The next step reuses it, so asking for it (for cubic
+    /// Hermite output) costs nothing extra.
+    pub fn derivative_or_eval<S: System<N>>(&mut self, sys: &S) -> &SVector<f64, N> {
+        if !self.f_valid {
+            self.f = sys.rhs(self.t, &self.y);
+            self.stats.rhs_calls += 1;
+            self.f_valid = true;
+        }
+        &self.f
+    }
+
+    /// Re-evaluates the event functions at the current point, and drops the
+    /// cached derivative. Call it after changing the system's discrete state
+    /// (a regime switch at an event) or anything else the system depends on.
+    ///
+    /// If the system's event count changed, nothing is evaluated and the next
+    /// [`step`](Self::step) returns [`OdeError::EventCountChanged`].
+    pub fn refresh_events<S: System<N>>(&mut self, sys: &S) {
+        self.f_valid = false;
+        if sys.event_count() == self.g.len() && !self.g.is_empty() {
+            sys.events(self.t, &self.y, &mut self.g);
+            self.stats.event_calls += 1;
+        }
+    }
+
+    /// Takes one step.
+    ///
+    /// Fixed control tries exactly `h`. Adaptive control takes `h` as an upper
+    /// bound (the caller uses it to land on breakpoints or the end time), uses
+    /// the controller's proposal when that is smaller, and retries rejected
+    /// tries. Either way, if any event function changes side over the
+    /// accepted trial step, the step is refined onto the earliest crossing
+    /// and the stepper stops just past it (bracket width ≤ event_time_tol·h,
+    /// the crossed function already on its new side), returning
+    /// [`StepOutcome::Event`].
+    ///
+    /// # Errors
+    /// [`OdeError::InvalidStep`] for a non-finite or non-positive `h`;
+    /// [`OdeError::NonFinite`] when the state, derivative or an event value
+    /// is not finite (fixed control; adaptive control first retries smaller);
+    /// [`OdeError::StepTooSmall`] when the step is lost in the round-off of
+    /// t or the controller goes below `h_min`; [`OdeError::Chattering`] when
+    /// the event is one too many for the guard (the stepper then stands on
+    /// that event); [`OdeError::EventCountChanged`]. On any other error the
+    /// stepper has not moved.
+    pub fn step<S: System<N>>(&mut self, sys: &S, h: f64) -> Result<StepOutcome, OdeError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(OdeError::InvalidStep { h });
+        }
+        let m = sys.event_count();
+        if m != self.g.len() {
+            return Err(OdeError::EventCountChanged {
+                expected: self.g.len(),
+                found: m,
+            });
+        }
+        if !all_finite(&self.g) {
+            return Err(OdeError::NonFinite { t: self.t });
+        }
+        self.derivative_or_eval(sys);
+        if !all_finite(self.f.as_slice()) {
+            return Err(OdeError::NonFinite { t: self.t });
+        }
+        let start = Start {
+            t: self.t,
+            y: self.y,
+            q: self.q,
+            f: self.f,
+        };
+        let form = self.options.form;
+        let (tau, y1, q1, prop) = match self.options.control {
+            StepControl::Fixed => {
+                if start.t + h <= start.t {
+                    return Err(OdeError::StepTooSmall { t: start.t, h });
+                }
+                let (y1, q1) = single(sys, form, &start, h, &mut self.stats);
+                if !all_finite(y1.as_slice()) {
+                    return Err(OdeError::NonFinite { t: start.t });
+                }
+                (h, y1, q1, Propagation::Single)
+            }
+            StepControl::Adaptive(a) => {
+                let (tau, y1, q1) = self.adaptive_trial(sys, &a, &start, h)?;
+                (tau, y1, q1, Propagation::Doubled)
+            }
+        };
+        if m == 0 {
+            self.commit(start.t + tau, y1, q1);
+            return Ok(StepOutcome::Advanced { t: self.t });
+        }
+        self.find_event(sys, &start, prop, tau, y1, q1)
+    }
+
+    /// Checks the trial step for crossings (with the optional scan), locates
+    /// the earliest one, and commits.
+    fn find_event<S: System<N>>(
+        &mut self,
+        sys: &S,
+        start: &Start<N>,
+        prop: Propagation,
+        tau: f64,
+        y1: SVector<f64, N>,
+        q1: SVector<f64, N>,
+    ) -> Result<StepOutcome, OdeError> {
+        self.eval_events(sys, start.t, start.t + tau, &y1, Buf::Hi)?;
+        let (mut lo, mut hi, mut y_hi, mut q_hi) = (0.0, tau, y1, q1);
+        self.g_lo.copy_from_slice(&self.g);
+        let m_scan = self.options.scan_substeps;
+        if m_scan > 1 {
+            for k in 1..m_scan {
+                let tk = tau * (k as f64) / (m_scan as f64);
+                let (yk, qk) = propagate(sys, self.options.form, prop, start, tk, &mut self.stats);
+                self.stats.scan_steps += 1;
+                if !all_finite(yk.as_slice()) {
+                    return Err(OdeError::NonFinite { t: start.t });
+                }
+                self.eval_events(sys, start.t, start.t + tk, &yk, Buf::Mid)?;
+                if any_crossed(&self.g, &self.g_mid) {
+                    std::mem::swap(&mut self.g_hi, &mut self.g_mid);
+                    (hi, y_hi, q_hi) = (tk, yk, qk);
+                    break;
+                }
+                std::mem::swap(&mut self.g_lo, &mut self.g_mid);
+                lo = tk;
+            }
+        }
+        if !any_crossed(&self.g, &self.g_hi) {
+            std::mem::swap(&mut self.g, &mut self.g_hi);
+            self.crossed.fill(false);
+            self.commit(start.t + tau, y1, q1);
+            return Ok(StepOutcome::Advanced { t: self.t });
+        }
+        let tol = self.options.event_time_tol * tau;
+        (hi, y_hi, q_hi) = self.locate(sys, start, prop, tol, lo, hi, y_hi, q_hi)?;
+        // The event: which functions crossed, and the earliest of them.
+        let mut index = 0;
+        let mut s_min = f64::INFINITY;
+        for j in 0..self.g.len() {
+            let c = side(self.g[j]) != side(self.g_hi[j]);
+            self.crossed[j] = c;
+            if c {
+                let s = secant_fraction(self.g_lo[j], self.g_hi[j]);
+                if s < s_min {
+                    s_min = s;
+                    index = j;
+                }
+            }
+        }
+        std::mem::swap(&mut self.g, &mut self.g_hi);
+        self.commit(start.t + hi, y_hi, q_hi);
+        self.stats.events += 1;
+        self.guard_chatter(index)?;
+        Ok(StepOutcome::Event { index, t: self.t })
+    }
+
+    /// Shrinks the bracket [lo, hi] (no crossing at lo, one at hi) to width
+    /// ≤ tol; returns hi and the state there. Event values at the ends stay
+    /// in `g_lo`, `g_hi`.
+    #[allow(clippy::too_many_arguments)]
+    fn locate<S: System<N>>(
+        &mut self,
+        sys: &S,
+        start: &Start<N>,
+        prop: Propagation,
+        tol: f64,
+        mut lo: f64,
+        mut hi: f64,
+        mut y_hi: SVector<f64, N>,
+        mut q_hi: SVector<f64, N>,
+    ) -> Result<(f64, SVector<f64, N>, SVector<f64, N>), OdeError> {
+        // Illinois weights of the end values, and which end moved last
+        // (+1 hi, −1 lo); `poor` counts steps that did not halve the bracket.
+        let (mut w_lo, mut w_hi) = (1.0, 1.0);
+        let mut last_move = 0i8;
+        let mut poor = 0u32;
+        // Bisection from a bracket of width h needs ⌈log₂(1/tol)⌉ ≤ 53 halvings
+        // at any tol ≥ ε; the cap only guards against a broken invariant.
+        let mut left = 200u32;
+        while hi - lo > tol && left > 0 {
+            left -= 1;
+            let width = hi - lo;
+            let mid = match self.options.locator {
+                Locator::Bisection => lo + 0.5 * width,
+                Locator::Illinois if poor >= 2 => {
+                    poor = 0;
+                    lo + 0.5 * width
+                }
+                Locator::Illinois => {
+                    let mut s_min: f64 = 1.0;
+                    for j in 0..self.g.len() {
+                        if side(self.g[j]) != side(self.g_hi[j]) {
+                            s_min = s_min
+                                .min(secant_fraction(w_lo * self.g_lo[j], w_hi * self.g_hi[j]));
+                        }
+                    }
+                    let mid = lo + width * s_min;
+                    // Keep tol/2 inside the bracket, so that a secant that
+                    // converges from one side closes it from the other.
+                    let half = 0.5 * tol;
+                    if mid.is_finite() {
+                        mid.clamp(lo + half, hi - half)
+                    } else {
+                        lo + 0.5 * width
+                    }
+                }
+            };
+            let (ym, qm) = propagate(sys, self.options.form, prop, start, mid, &mut self.stats);
+            self.stats.refinements += 1;
+            if !all_finite(ym.as_slice()) {
+                return Err(OdeError::NonFinite { t: start.t });
+            }
+            self.eval_events(sys, start.t, start.t + mid, &ym, Buf::Mid)?;
+            if any_crossed(&self.g, &self.g_mid) {
+                hi = mid;
+                std::mem::swap(&mut self.g_hi, &mut self.g_mid);
+                (y_hi, q_hi) = (ym, qm);
+                if last_move == 1 {
+                    w_lo *= 0.5;
+                }
+                w_hi = 1.0;
+                last_move = 1;
+            } else {
+                lo = mid;
+                std::mem::swap(&mut self.g_lo, &mut self.g_mid);
+                if last_move == -1 {
+                    w_hi *= 0.5;
+                }
+                w_lo = 1.0;
+                last_move = -1;
+            }
+            if hi - lo > 0.5 * width {
+                poor += 1;
+            } else {
+                poor = 0;
+            }
+        }
+        Ok((hi, y_hi, q_hi))
+    }
+
+    /// Error-controlled trial: returns the accepted step and the two-half-step state.
+    fn adaptive_trial<S: System<N>>(
+        &mut self,
+        sys: &S,
+        a: &AdaptiveOptions<N>,
+        start: &Start<N>,
+        h_max: f64,
+    ) -> Result<(f64, SVector<f64, N>, SVector<f64, N>), OdeError> {
+        let form = self.options.form;
+        let mut limited = h_max < self.h_next;
+        let mut tau = h_max.min(self.h_next);
+        let mut rejected = false;
+        // Local error of a 4th-order step is O(h⁵): the controller's exponent is 1/5.
+        const EXPONENT: f64 = -0.2;
+        loop {
+            if start.t + tau <= start.t {
+                return Err(OdeError::StepTooSmall { t: start.t, h: tau });
+            }
+            let (y_one, _) = single(sys, form, start, tau, &mut self.stats);
+            let (y_two, q_two) = doubled(sys, form, start, tau, &mut self.stats);
+            let err = error_norm(a, &start.y, &y_one, &y_two);
+            if err <= 1.0 && all_finite(y_two.as_slice()) {
+                let mut factor = if err == 0.0 {
+                    a.max_factor
+                } else {
+                    (a.safety * err.powf(EXPONENT)).clamp(a.min_factor, a.max_factor)
+                };
+                if rejected {
+                    // No growth right after a rejection (Hairer, Nørsett & Wanner, I, §II.4).
+                    factor = factor.min(1.0);
+                }
+                let next = tau * factor;
+                // A step the caller shortened says little about the step the
+                // solution allows: keep the larger proposal when it was easy.
+                self.h_next = if limited && factor >= 1.0 {
+                    next.max(self.h_next)
+                } else {
+                    next
+                };
+                return Ok((tau, y_two, q_two));
+            }
+            self.stats.rejected += 1;
+            rejected = true;
+            limited = false;
+            let factor = if err.is_finite() {
+                (a.safety * err.powf(EXPONENT)).clamp(a.min_factor, 1.0)
+            } else {
+                a.min_factor
+            };
+            tau *= factor;
+            if tau < a.h_min {
+                return Err(OdeError::StepTooSmall { t: start.t, h: tau });
+            }
+        }
+    }
+
+    fn eval_events<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_start: f64,
+        t: f64,
+        y: &SVector<f64, N>,
+        buf: Buf,
+    ) -> Result<(), OdeError> {
+        let g = match buf {
+            Buf::Hi => &mut self.g_hi,
+            Buf::Mid => &mut self.g_mid,
+        };
+        sys.events(t, y, g);
+        self.stats.event_calls += 1;
+        if all_finite(g) {
+            Ok(())
+        } else {
+            Err(OdeError::NonFinite { t: t_start })
+        }
+    }
+
+    #[inline]
+    fn commit(&mut self, t: f64, y: SVector<f64, N>, q: SVector<f64, N>) {
+        self.t = t;
+        self.y = y;
+        self.q = q;
+        self.f_valid = false;
+        self.stats.steps += 1;
+    }
+
+    fn guard_chatter(&mut self, index: usize) -> Result<(), OdeError> {
+        let cap = self.options.chatter_max_events;
+        if cap == 0 {
+            return Ok(());
+        }
+        let t = self.t;
+        if self.chatter.len() < cap {
+            self.chatter.push(t);
+            return Ok(());
+        }
+        // Full ring: chatter_next is the oldest of the last `cap` events.
+        let oldest = self.chatter[self.chatter_next];
+        self.chatter[self.chatter_next] = t;
+        self.chatter_next = (self.chatter_next + 1) % cap;
+        let window = self.options.chatter_window;
+        if t - oldest <= window {
+            return Err(OdeError::Chattering {
+                t,
+                index,
+                count: cap + 1,
+                window,
+            });
+        }
+        Ok(())
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Buf {
+    Hi,
+    Mid,
+}
+
+/// Where the secant through (0, a) and (1, b) meets zero, for a, b on
+/// different sides; in [0, 1].
+#[inline]
+fn secant_fraction(a: f64, b: f64) -> f64 {
+    let s = a / (a - b);
+    if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.5
+    }
+}
+
+/// One Gill step from `start` over h (three rhs calls: f at the start is known).
+#[inline]
+fn single<S: System<N>, const N: usize>(
+    sys: &S,
+    form: GillForm,
+    start: &Start<N>,
+    h: f64,
+    stats: &mut Stats,
+) -> (SVector<f64, N>, SVector<f64, N>) {
+    stats.rhs_calls += 3;
+    match form {
+        GillForm::Butcher => (
+            gill_step_with_derivative(sys, start.t, &start.y, &start.f, h),
+            start.q,
+        ),
+        GillForm::Register => {
+            let (mut y, mut q) = (start.y, start.q);
+            gill_step_register_with_derivative(sys, start.t, &mut y, &mut q, &start.f, h);
+            (y, q)
+        }
+    }
+}
+
+/// Two Gill steps of h/2 from `start` (seven rhs calls).
+#[inline]
+fn doubled<S: System<N>, const N: usize>(
+    sys: &S,
+    form: GillForm,
+    start: &Start<N>,
+    h: f64,
+    stats: &mut Stats,
+) -> (SVector<f64, N>, SVector<f64, N>) {
+    let half = 0.5 * h;
+    let (y, q) = single(sys, form, start, half, stats);
+    let t = start.t + half;
+    let f = sys.rhs(t, &y);
+    stats.rhs_calls += 1;
+    single(sys, form, &Start { t, y, q, f }, half, stats)
+}
+
+#[inline]
+fn propagate<S: System<N>, const N: usize>(
+    sys: &S,
+    form: GillForm,
+    prop: Propagation,
+    start: &Start<N>,
+    h: f64,
+    stats: &mut Stats,
+) -> (SVector<f64, N>, SVector<f64, N>) {
+    match prop {
+        Propagation::Single => single(sys, form, start, h, stats),
+        Propagation::Doubled => doubled(sys, form, start, h, stats),
+    }
+}
+
+/// Weighted norm of the step-doubling estimate e = (y_two − y_one)/15.
+fn error_norm<const N: usize>(
+    a: &AdaptiveOptions<N>,
+    y0: &SVector<f64, N>,
+    y_one: &SVector<f64, N>,
+    y_two: &SVector<f64, N>,
+) -> f64 {
+    // Richardson: y_two − y_one = (2⁴ − 1)·(error of y_two) + O(h⁶) for order 4.
+    const RICHARDSON: f64 = 1.0 / 15.0;
+    let mut acc: f64 = 0.0;
+    for i in 0..N {
+        let e = (y_two[i] - y_one[i]) * RICHARDSON;
+        let sc = a.atol[i] + a.rtol * y0[i].abs().max(y_two[i].abs());
+        let r = e / sc;
+        match a.norm {
+            ErrorNorm::Rms => acc += r * r,
+            ErrorNorm::Max => {
+                acc = if r.abs() > acc || r.is_nan() {
+                    r.abs()
+                } else {
+                    acc
+                }
+            }
+        }
+    }
+    match a.norm {
+        ErrorNorm::Rms => (acc / N as f64).sqrt(),
+        ErrorNorm::Max => acc,
+    }
+}
