@@ -61,11 +61,11 @@ mod tests {
     #[test]
     fn error_of_sine_falls_as_h_to_the_fourth() {
         // Midpoint error of the cubic Hermite interpolant of sin: h⁴/384·|sin⁗|
-        // at leading order, so halving h divides it by 16 (within 10 %: the
-        // next term is O(h⁶)).
+        // at the (fixed) midpoint at leading order, so halving h divides it by
+        // 16; the relative correction is O(h²) ≈ 1 % at h = 0.2, inside 10 %.
         let err = |h: f64| {
             let v = |x: f64| SVector::<f64, 1>::new(x);
-            let (t0, t1) = (0.4, 0.4 + h);
+            let (t0, t1) = (0.5 - 0.5 * h, 0.5 + 0.5 * h);
             let tm = 0.5 * (t0 + t1);
             let y = hermite(
                 t0,
