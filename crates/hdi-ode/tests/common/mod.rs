@@ -123,3 +123,50 @@ impl Bounce {
         SVector::<f64, 2>::new(x, xd)
     }
 }
+
+/// A bilinear oscillator: x'' = −ω₁² x for x > 0, −ω₂² x for x ≤ 0 (one event
+/// function, g_0 = x). From the apex (A, 0) its half-arcs are exact sines:
+/// crossings every π/ω₁ and π/ω₂ alternately after the first at π/(2ω₁).
+pub struct Bilinear {
+    /// Angular frequency on the x > 0 side ω₁ [rad/s].
+    pub omega_up: f64,
+    /// Angular frequency on the x ≤ 0 side ω₂ [rad/s].
+    pub omega_down: f64,
+    /// Discrete state: on the x ≤ 0 side.
+    pub down: Cell<bool>,
+}
+
+impl System<2> for Bilinear {
+    fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+        let w = if self.down.get() {
+            self.omega_down
+        } else {
+            self.omega_up
+        };
+        SVector::<f64, 2>::new(y[1], -w * w * y[0])
+    }
+    fn event_count(&self) -> usize {
+        1
+    }
+    fn events(&self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
+        g[0] = y[0];
+    }
+}
+
+impl Bilinear {
+    /// Exact state at t from (1, 0) at t = 0.
+    pub fn exact(&self, t: f64) -> SVector<f64, 2> {
+        use std::f64::consts::PI;
+        let (w1, w2) = (self.omega_up, self.omega_down);
+        let period = PI / w1 + PI / w2;
+        // s = 0 at an upward zero crossing with speed ω₁ (A = 1); the apex is at s = π/(2ω₁)
+        let s = (t + PI / (2.0 * w1)).rem_euclid(period);
+        if s < PI / w1 {
+            SVector::<f64, 2>::new((w1 * s).sin(), w1 * (w1 * s).cos())
+        } else {
+            let u = s - PI / w1;
+            // same speed ω₁ at the crossing, amplitude ω₁/ω₂ below
+            SVector::<f64, 2>::new(-(w1 / w2) * (w2 * u).sin(), -w1 * (w2 * u).cos())
+        }
+    }
+}
