@@ -1,0 +1,205 @@
+//! Table I: both regressions, and their `regression.json` and `regression.md`.
+
+use crate::atomic::write_atomic;
+use crate::{Factor, Filter, Regression, Response, RunRecord, StudyError, regress};
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The paper's Table I, ours: the fits of both responses over the same runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TableOne {
+    /// The runs fitted.
+    pub filter: Filter,
+    /// Runs offered to the fit (all records, failed ones included).
+    pub runs: usize,
+    /// y1: the maximum bouncing height of pad 1.
+    pub z1max: Regression,
+    /// y2: the maximum contact pressure of pad 1.
+    pub contact_pressure: Regression,
+}
+
+impl TableOne {
+    /// Fits both responses over `records` (model.md §11).
+    ///
+    /// # Errors
+    ///
+    /// As [`regress`].
+    pub fn fit(records: &[RunRecord], filter: &Filter) -> Result<TableOne, StudyError> {
+        Ok(TableOne {
+            filter: *filter,
+            runs: records.len(),
+            z1max: regress(records, Response::Z1max, filter)?,
+            contact_pressure: regress(records, Response::ContactPressure, filter)?,
+        })
+    }
+
+    /// The fit of `response`.
+    #[must_use]
+    pub fn get(&self, response: Response) -> &Regression {
+        match response {
+            Response::Z1max => &self.z1max,
+            Response::ContactPressure => &self.contact_pressure,
+        }
+    }
+
+    /// Writes `regression.json` (pretty-printed serde JSON), atomically.
+    ///
+    /// # Errors
+    ///
+    /// [`StudyError::Io`] with the path.
+    pub fn write_json(&self, path: &Path) -> Result<(), StudyError> {
+        let mut text = serde_json::to_string_pretty(self)
+            .map_err(|e| StudyError::io(path, std::io::Error::other(e)))?;
+        text.push('\n');
+        write_atomic(path, text.as_bytes())
+    }
+
+    /// Writes `regression.md` ([`TableOne::to_markdown`]), atomically.
+    ///
+    /// # Errors
+    ///
+    /// [`StudyError::Io`] with the path.
+    pub fn write_markdown(&self, path: &Path) -> Result<(), StudyError> {
+        write_atomic(path, self.to_markdown().as_bytes())
+    }
+
+    /// The paper's Table I layout: one row per factor, ours ± s.e. beside the
+    /// paper's for both responses, a sign-agreement column each; then R beside
+    /// the paper's 0.94 and 0.97, and the runs fitted.
+    #[must_use]
+    pub fn to_markdown(&self) -> String {
+        let mut s = String::new();
+        let nm = self.filter.z1max_max * 1e9;
+        let lo = self.filter.z1max_min * 1e9;
+        let _ = writeln!(s, "# Multiple regression coefficients (paper Table I)\n");
+        let _ = writeln!(
+            s,
+            "Fit of `log y_k = a_0k + Σ a_ik log x_i` over the runs with {lo} nm < z1max < {nm} nm \
+             (x_i in SI; ± one standard error). \"sign\" is ✓ when our sign is the paper's.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| i | factor | k = 1: z1max, ours | paper | sign | k = 2: contact pressure, ours | paper | sign |"
+        );
+        let _ = writeln!(s, "|---|---|---:|---:|:-:|---:|---:|:-:|");
+        for f in Factor::ALL {
+            let _ = write!(
+                s,
+                "| {} | {} ({}) ",
+                f.index() + 1,
+                f.description(),
+                f.symbol()
+            );
+            for r in Response::ALL {
+                let paper = f.paper_coefficient(r);
+                match self.get(r).coefficient(f) {
+                    Some(c) => {
+                        let sign = if c.value.signum() == paper.signum() {
+                            "✓"
+                        } else {
+                            "✗"
+                        };
+                        let _ = write!(
+                            s,
+                            "| {} ± {} | {paper} | {sign} ",
+                            sig3(c.value),
+                            sig3(c.std_error)
+                        );
+                    }
+                    None => {
+                        let _ = write!(s, "| (constant) | {paper} | – ");
+                    }
+                }
+            }
+            let _ = writeln!(s, "|");
+        }
+        let _ = writeln!(s);
+        let _ = writeln!(s, "| | z1max | contact pressure |");
+        let _ = writeln!(s, "|---|---:|---:|");
+        let (a, b) = (&self.z1max, &self.contact_pressure);
+        let _ = writeln!(
+            s,
+            "| multiple correlation R, ours | {:.3} | {:.3} |",
+            a.r, b.r
+        );
+        let _ = writeln!(
+            s,
+            "| multiple correlation R, paper | {} | {} |",
+            Response::Z1max.paper_correlation(),
+            Response::ContactPressure.paper_correlation()
+        );
+        let _ = writeln!(
+            s,
+            "| runs fitted n (dof) | {} ({}) | {} ({}) |",
+            a.n, a.dof, b.n, b.dof
+        );
+        let _ = writeln!(
+            s,
+            "| intercept a_0 (ln, SI) | {} ± {} | {} ± {} |",
+            sig3(a.intercept),
+            sig3(a.intercept_std_error),
+            sig3(b.intercept),
+            sig3(b.intercept_std_error)
+        );
+        let agree = |g: &Regression| {
+            g.coefficients
+                .iter()
+                .filter(|c| c.value.signum() == c.paper.signum())
+                .count()
+        };
+        let _ = writeln!(
+            s,
+            "| signs agreeing with the paper | {} of {} | {} of {} |",
+            agree(a),
+            a.coefficients.len(),
+            agree(b),
+            b.coefficients.len()
+        );
+        let ex = a.excluded;
+        let _ = writeln!(
+            s,
+            "\nOf {} runs: {} failed, {} outside the z1max filter, {} without a positive response (z1max fit).",
+            self.runs, ex.failed, ex.outside_filter, ex.non_positive_response
+        );
+        for d in &a.dropped {
+            let _ = writeln!(
+                s,
+                "\n- {} ({}) = {:e} {}: {}",
+                d.factor.description(),
+                d.factor.symbol(),
+                d.value,
+                d.factor.unit(),
+                d.note
+            );
+        }
+        s
+    }
+}
+
+/// Three significant figures, without an exponent for ordinary sizes.
+fn sig3(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() {
+        return format!("{x}");
+    }
+    if !(1e-3..1e4).contains(&a) {
+        return format!("{x:.2e}");
+    }
+    let digits = (2 - a.log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig3;
+
+    #[test]
+    fn three_significant_figures() {
+        assert_eq!(sig3(3.3712), "3.37");
+        assert_eq!(sig3(-0.04912), "-0.0491");
+        assert_eq!(sig3(123.4), "123");
+        assert_eq!(sig3(-21.234), "-21.2");
+        assert_eq!(sig3(1.5e-5), "1.50e-5");
+    }
+}
