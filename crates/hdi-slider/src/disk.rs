@@ -1,0 +1,152 @@
+//! The disk under the slider: the surface of the run's parameters, and its size
+//! (model.md §4, §9).
+
+use hdi_surface::{Acf, HeightField, Interpolation, MovingAverage, Sample, Sinusoid, Surface};
+
+use crate::error::SliderError;
+use crate::params::{AcfShape, InterpolationKind, Params, SurfaceKind};
+
+/// The disk surface a run samples: a height grid or an analytic field.
+#[derive(Debug, Clone)]
+pub enum Disk {
+    /// A periodic height grid (random, user-supplied or read from a file).
+    Grid(Surface),
+    /// An analytic sinusoid, exact in height and slope.
+    Sinusoid(Sinusoid),
+    /// A flat disk, s = 0.
+    Flat,
+}
+
+impl HeightField for Disk {
+    #[inline]
+    fn sample(&self, x: f64, y: f64) -> Sample {
+        match self {
+            Disk::Grid(s) => s.sample(x, y),
+            Disk::Sinusoid(s) => s.sample(x, y),
+            Disk::Flat => Sample::default(),
+        }
+    }
+
+    fn breakpoint_spacing(&self) -> Option<(f64, f64)> {
+        match self {
+            Disk::Grid(s) => s.breakpoint_spacing(),
+            Disk::Sinusoid(_) | Disk::Flat => None,
+        }
+    }
+}
+
+/// The smallest n ≥ `min` whose only prime factors are 2, 3 and 5 (fast FFT sizes).
+#[must_use]
+pub fn smooth_size(min: usize) -> usize {
+    let mut n = min.max(1);
+    loop {
+        let mut m = n;
+        for p in [2, 3, 5] {
+            while m % p == 0 {
+                m /= p;
+            }
+        }
+        if m == 1 {
+            return n;
+        }
+        n += 1;
+    }
+}
+
+/// Grid size (n_x, n_y) of the run's disk (model.md §4, §9): at least V·T + a long and
+/// c + |U|·T wide, so the pads never come back to disk they have crossed, and at least
+/// 8λ each way; rounded up to a fast FFT size. A size given in the parameters wins.
+#[must_use]
+pub fn grid_size(params: &Params) -> (usize, usize) {
+    let f = &params.surface;
+    let t = params.solver.duration;
+    let lambda = f.lambda_star * f.dx;
+    let cells = |len: f64, d: f64| (len / d).ceil().max(1.0) as usize;
+    let long = params.disk.velocity * t + params.slider.length;
+    let wide = params.slider.width + params.disk.seek_speed.abs() * t;
+    let nx = f
+        .nx
+        .unwrap_or_else(|| smooth_size(cells(long, f.dx).max(cells(8.0 * lambda, f.dx))));
+    let ny = f
+        .ny
+        .unwrap_or_else(|| smooth_size(cells(wide, f.dy).max(cells(8.0 * lambda, f.dy))));
+    (nx, ny)
+}
+
+fn interpolation(kind: InterpolationKind) -> Interpolation {
+    match kind {
+        InterpolationKind::CatmullRom => Interpolation::CatmullRom,
+        InterpolationKind::Bilinear => Interpolation::Bilinear,
+    }
+}
+
+/// Builds the disk of the run's parameters: generates a random surface, reads a file,
+/// or sets up an analytic one.
+///
+/// # Errors
+/// [`SliderError::Surface`] when generation or reading fails.
+pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
+    let f = &params.surface;
+    match f.kind {
+        SurfaceKind::Flat => Ok(Disk::Flat),
+        SurfaceKind::Sinusoidal => Ok(Disk::Sinusoid(Sinusoid {
+            amplitude: f.amplitude,
+            wavelength: f.wavelength,
+            phase: 0.0,
+            amplitude_y: f.amplitude_y,
+            wavelength_y: f.wavelength_y,
+            phase_y: 0.0,
+        })),
+        SurfaceKind::Random => {
+            let (nx, ny) = grid_size(params);
+            let generator = MovingAverage {
+                rms: f.rms,
+                lambda_star: f.lambda_star,
+                acf: match f.acf {
+                    AcfShape::Exponential => Acf::Exponential,
+                    AcfShape::Gaussian => Acf::Gaussian,
+                },
+                nx,
+                ny,
+                dx: f.dx,
+                dy: f.dy,
+            };
+            Ok(Disk::Grid(
+                generator.generate(f.seed)?.with_interpolation(interpolation(f.interpolation)),
+            ))
+        }
+        SurfaceKind::File => {
+            let path = f.path.as_ref().ok_or(SliderError::MissingField {
+                field: "surface.path",
+                reason: "surface.kind = \"file\" needs the path of a .npy height grid",
+            })?;
+            Ok(Disk::Grid(
+                Surface::read_npy(path, f.dx, f.dy)?.with_interpolation(interpolation(f.interpolation)),
+            ))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn smooth_sizes() {
+        assert_eq!(smooth_size(4625), 4800);
+        assert_eq!(smooth_size(500), 500);
+        assert_eq!(smooth_size(7), 8);
+        assert_eq!(smooth_size(1), 1);
+    }
+
+    #[test]
+    fn baseline_grid_covers_the_track() {
+        // 10 m/s × 0.8 ms + 1.25 mm = 9.25 mm = 4625 cells of 2 µm → 4800; 1 mm wide =
+        // 500 cells, more than 8λ = 80 cells.
+        assert_eq!(grid_size(&Params::paper_baseline()), (4800, 500));
+        let mut p = Params::paper_baseline();
+        p.surface.lambda_star = 80.0;
+        // 8λ = 640 cells across.
+        assert_eq!(grid_size(&p).1, 640);
+    }
+}

@@ -1,0 +1,84 @@
+//! # hdi-slider: the tripad contact slider over a disk
+//!
+//! The model of Matsuoka, Fukui & Kato's §II: a three-degree-of-freedom slider
+//! (bounce z, pitch θ, roll φ) on three spherical pads, pressed onto a moving disk by
+//! its suspension, each pad flying, diving into the lubricant, contacting the disk or
+//! jumping with its meniscus bridge stretched (model.md §1–3, §9). It joins the disk
+//! of [`hdi_surface`], the pad laws of [`hdi_forces`], the Hertz stiffness of
+//! [`hdi_hertz`] and the Runge–Kutta–Gill stepper of [`hdi_ode`] into one run.
+//!
+//! It is not a general multibody code: the kinematics are linear in the angles (they
+//! stay near 1e-6 rad), as the paper's equations (2)–(3) are.
+//!
+//! ## Quick start
+//!
+//! ```
+//! use hdi_slider::{Params, SurfaceKind, simulate};
+//!
+//! let mut p = Params::paper_baseline();
+//! p.surface.kind = SurfaceKind::Sinusoidal; // 1 nm, 100 µm waves
+//! p.solver.duration = 20e-6;                // a short run for the doctest
+//! p.solver.settle_time = 10e-6;
+//! let run = simulate(&p)?;
+//! println!("z1max = {:.3} nm", run.summary.z1max * 1e9);
+//! assert!(run.summary.z1max.is_finite());
+//! # Ok::<(), hdi_slider::SliderError>(())
+//! ```
+//!
+//! ## Main items
+//! - [`Params`] and its groups, [`Params::paper_baseline`], [`Params::validate`].
+//! - [`Simulation`] (validated parameters and their disk), [`simulate`], [`Run`],
+//!   [`Summary`], [`Trajectory`], and the [`Observer`] hook.
+//! - The statics: [`pad_contacts`], [`rigid_contact_forces`], [`equilibrium`]; the
+//!   linearised modes: [`Linearised`].
+//! - The equations of motion as an [`hdi_ode::System`]: [`Tripad`].
+//!
+//! ## Conventions
+//! - SI units on plain `f64` everywhere: m, s, kg, N, Pa, J/m², rad.
+//! - Body frame at the CG: `x` toward the leading edge, `y` across, `z` up. The disk
+//!   moves from the leading edge to the trailing edge: the disk point under body
+//!   coordinate x at time t is X = x + V t (Y = y + U t).
+//! - θ > 0 lifts the leading edge, φ > 0 lifts the +y side. Pad i's height is
+//!   z_p = z + x_i θ + y_i φ, its gap g_i = z_p − s(x_i + V t, y_i + U t).
+//! - Pad 1 is the trailing pad (the head); pads 2 and 3 lead.
+//! - Equations of motion (model.md §3, the paper's eqs. (1)–(3) with the signs fixed by
+//!   virtual work): m z̈ + c_s ż + k_s z = −F + Σ F_zi,
+//!   I_θ θ̈ + c_θ θ̇ + k_θ θ = Σ (x_i F_zi + e F_xi),
+//!   I_φ φ̈ + c_φ φ̇ + k_φ φ = Σ (y_i F_zi + e F_yi).
+//! - The paper's inertias m a³/3 and m c³/3 have the wrong units; the defaults are
+//!   m a²/3 and m c²/3.
+//!
+//! ## References
+//! - H. Matsuoka, S. Fukui, T. Kato, "Influence of the meniscus force for contact
+//!   recording head dynamics over a randomly undulating disk surface", IEEE Trans.
+//!   Magn.: §II (eqs. 1–4), §IV (eq. 10), §V (the integration and initial state).
+//! - The project's `model.md`, which settles what the paper leaves open.
+
+mod disk;
+mod error;
+mod modal;
+mod model;
+mod params;
+mod run;
+mod statics;
+mod summary;
+
+pub use disk::{Disk, build_disk, grid_size, smooth_size};
+pub use error::SliderError;
+pub use modal::{Linearised, Mode, ModeKind};
+pub use model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
+pub use params::{
+    AcfShape, ContactModel, ContactParams, DiskParams, EventLocator, InterpolationKind, LubricantParams, Pad,
+    Params, Policy, Rupture, SliderParams, SolverParams, Start, SuspensionParams, SurfaceKind, SurfaceParams,
+    TiltModel,
+};
+pub use run::{Observer, Run, Simulation, initial_state, simulate};
+pub use statics::{
+    Equilibrium, PadContact, equilibrium, hertz, load_shares, meniscus_force, pad_contacts, rigid_contact_forces,
+};
+pub use summary::{
+    EventCounts, PadSummary, REGIMES, Summary, Trajectory, Transition, Work, regime_index, regime_name,
+};
+
+/// The regimes of a pad, from [`hdi_forces`].
+pub use hdi_forces::Regime;

@@ -1,0 +1,684 @@
+//! Every parameter of one simulation run, grouped as the paper's §II–V group them.
+//!
+//! Each group is a plain struct with public fields; [`Params::paper_baseline`] fills
+//! every field with the baseline of model.md §10, and [`Params::validate`] checks every
+//! field once, naming the first bad one. Fields are SI; each field's doc says its
+//! symbol, unit, valid range and where the baseline value comes from.
+
+use std::path::PathBuf;
+
+use crate::error::SliderError;
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<(), SliderError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(SliderError::invalid(field, value, "a finite value > 0"))
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<(), SliderError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(SliderError::invalid(field, value, "a finite value >= 0"))
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(field: &'static str, value: f64) -> Result<(), SliderError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(SliderError::invalid(field, value, "a finite value"))
+    }
+}
+
+/// One pad's position in the slider's body frame (model.md §2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct Pad {
+    /// Pad position x_i along the slider, toward the leading edge, from the CG [m].
+    pub x: f64,
+    /// Pad position y_i across the slider, from the CG [m].
+    pub y: f64,
+}
+
+/// The slider body: mass, size, inertias, pads (paper §II, model.md §2–3).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SliderParams {
+    /// Slider mass m [kg]. Baseline 1.6 mg (AlTiC 1.25 × 1.0 × 0.3 mm, chosen);
+    /// study range 0.5–3 mg; valid: > 0.
+    pub mass: f64,
+    /// Slider length a [m]. Baseline 1.25 mm (chosen); valid: > 0.
+    pub length: f64,
+    /// Slider width c [m]. Baseline 1.0 mm (chosen); valid: > 0.
+    pub width: f64,
+    /// Pitch moment of inertia I_θ [kg m²]. `None` = m a²/3 (the paper's form, with its
+    /// units fixed: model.md §3); valid: > 0.
+    pub inertia_pitch: Option<f64>,
+    /// Roll moment of inertia I_φ [kg m²]. `None` = m c²/3 (model.md §3); valid: > 0.
+    pub inertia_roll: Option<f64>,
+    /// Depth e of the pad bottoms below the CG [m]: the lever arm of friction.
+    /// Baseline 0.152 mm (chosen); valid: >= 0.
+    pub pad_depth: f64,
+    /// The three pads: pad 1 is the trailing pad (the head), pads 2 and 3 the leading
+    /// pads. Baseline (−0.50, 0), (+0.25, ±0.40) mm (chosen; centroid under the load).
+    /// Valid: finite, not collinear.
+    pub pads: [Pad; 3],
+}
+
+impl SliderParams {
+    /// Pitch inertia I_θ [kg m²] in force: the explicit value, or m a²/3.
+    #[must_use]
+    pub fn pitch_inertia(&self) -> f64 {
+        self.inertia_pitch
+            .unwrap_or(self.mass * self.length * self.length / 3.0)
+    }
+
+    /// Roll inertia I_φ [kg m²] in force: the explicit value, or m c²/3.
+    #[must_use]
+    pub fn roll_inertia(&self) -> f64 {
+        self.inertia_roll
+            .unwrap_or(self.mass * self.width * self.width / 3.0)
+    }
+}
+
+/// The suspension: preload and the gimbal's springs and dampers (paper eqs. 1–3).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SuspensionParams {
+    /// Suspension load F [N], a constant preload toward the disk. Baseline 1 mN (paper);
+    /// study range 0.5–2 mN; valid: > 0.
+    pub load: f64,
+    /// Vertical stiffness k_s [N/m]. Baseline 20 N/m (chosen); valid: >= 0.
+    pub stiffness: f64,
+    /// Vertical damping c_s [N s/m]. Baseline 1e-4 N s/m (chosen); valid: >= 0.
+    pub damping: f64,
+    /// Pitch stiffness k_θ [N m/rad]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
+    pub pitch_stiffness: f64,
+    /// Pitch damping c_θ [N m s/rad]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
+    pub pitch_damping: f64,
+    /// Roll stiffness k_φ [N m/rad]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
+    pub roll_stiffness: f64,
+    /// Roll damping c_φ [N m s/rad]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
+    pub roll_damping: f64,
+}
+
+/// Which criterion ends a stretched meniscus bridge (model.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Rupture {
+    /// The toroidal meniscus's neck radius vanishes (the paper's criterion; default).
+    #[default]
+    Neck,
+    /// Lian et al. (1993): S_c = (1 + θ_c/2) V^{1/3}.
+    Lian,
+}
+
+/// The tilt ξ of a stretched bridge (model.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum TiltModel {
+    /// ξ = 0: the bridge stays vertical (default; the paper gives no value).
+    #[default]
+    Vertical,
+    /// The bridge's foot is carried along by the disk: tan ξ = √(V² + U²)(t − t₀)/d.
+    ConvectedFoot,
+}
+
+/// The lubricant film and its meniscus (paper §III, model.md §5–6).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct LubricantParams {
+    /// Surface energy γ [J/m²]. Baseline 25 mJ/m² (paper); study range 10–50 mJ/m²;
+    /// valid: >= 0.
+    pub surface_energy: f64,
+    /// Film thickness h [m]. Baseline 2 nm (chosen); study range 1–4 nm; valid: > 0.
+    pub thickness: f64,
+    /// Contact angle θ_c [rad]. Baseline 0 (derived); valid: [0, π).
+    pub contact_angle: f64,
+    /// Filling angle φ₀ of the bridge at d = 0 [rad]. `None` = √(2h/R) (model.md §6);
+    /// valid: > 0.
+    pub filling_angle: Option<f64>,
+    /// Rupture criterion of a stretched bridge. Baseline: the neck criterion.
+    pub rupture: Rupture,
+    /// Bridge tilt ξ. Baseline: vertical.
+    pub tilt: TiltModel,
+}
+
+/// The law of the contact force between a pad and the disk (model.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum ContactModel {
+    /// The paper's eq. (7): F_c = k_d δ + c_d δ̇, k_d held at its static value (default).
+    #[default]
+    Linear,
+    /// Hunt–Crossley: damping that vanishes with the indentation.
+    HuntCrossley,
+}
+
+/// The pad–disk contact: pad radius, materials, damping, friction (paper §III–IV).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct ContactParams {
+    /// Pad radius of curvature R [m]. Baseline 5 mm (derived from the paper's k_d);
+    /// valid: > 0.
+    pub pad_radius: f64,
+    /// Young's modulus of the slider E_s [Pa]. Baseline 385 GPa (AlTiC, paper); valid: > 0.
+    pub slider_modulus: f64,
+    /// Poisson's ratio of the slider ν_s [-]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    pub slider_poisson: f64,
+    /// Young's modulus of the disk E_d [Pa]. Baseline 70.4 GPa (glass, paper); valid: > 0.
+    pub disk_modulus: f64,
+    /// Poisson's ratio of the disk ν_d [-]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    pub disk_poisson: f64,
+    /// Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m/3) (model.md §7). Baseline 0.1
+    /// (chosen); study range 0.01–0.5; valid: >= 0.
+    pub damping_ratio: f64,
+    /// Friction coefficient μ [-]. Baseline 0.3 (chosen); valid: >= 0.
+    pub friction: f64,
+    /// Contact force law. Baseline: linear (the paper's).
+    pub law: ContactModel,
+}
+
+/// The disk's motion under the slider (model.md §1).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct DiskParams {
+    /// Disk velocity V [m/s] along −x under the slider. Baseline 10 m/s (chosen);
+    /// study range 5–31 m/s; valid: > 0.
+    pub velocity: f64,
+    /// Seek speed U [m/s] across the slider. Baseline 0 (chosen); valid: finite.
+    pub seek_speed: f64,
+}
+
+/// The kind of disk surface (model.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum SurfaceKind {
+    /// Gaussian random undulation by the moving-average method (default).
+    #[default]
+    Random,
+    /// Analytic sinusoid s = A sin(2π X/Λ) (+ an optional Y wave).
+    Sinusoidal,
+    /// A flat disk.
+    Flat,
+    /// A height grid read from a NumPy `.npy` file of shape (n_y, n_x).
+    File,
+}
+
+/// Autocorrelation shape of a random surface (model.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum AcfShape {
+    /// C(r) = σ² exp(−2.3 r/λ) (default).
+    #[default]
+    Exponential,
+    /// C(r) = σ² exp(−2.3 (r/λ)²).
+    Gaussian,
+}
+
+/// Interpolation of a height grid between its nodes (model.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum InterpolationKind {
+    /// Bicubic Catmull-Rom, C¹ (default).
+    #[default]
+    CatmullRom,
+    /// Bilinear, C⁰: for comparison only (its slope jumps at every cell edge).
+    Bilinear,
+}
+
+/// The disk surface under the pads (paper §VI, model.md §4). One flat struct for every
+/// kind, so that a config file or `--set surface.rms=…` reaches every field; fields
+/// that a kind does not use are ignored by it.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SurfaceParams {
+    /// Kind of surface. Baseline: random.
+    pub kind: SurfaceKind,
+    /// rms σ of a random surface [m]. Baseline 1 nm (paper's range 0.25–2 nm); valid: > 0.
+    pub rms: f64,
+    /// Nondimensional correlation length λ* = λ/Δx [-] of a random surface. Baseline 10
+    /// (paper; examples 4, 10, 80); valid: > 0.
+    pub lambda_star: f64,
+    /// Autocorrelation shape of a random surface. Baseline: exponential.
+    pub acf: AcfShape,
+    /// Seed of a random surface (ChaCha8). Baseline 1.
+    pub seed: u64,
+    /// Amplitude A of a sinusoidal surface [m]. Baseline 1 nm; valid: >= 0.
+    pub amplitude: f64,
+    /// Wavelength Λ of a sinusoidal surface along X [m]. Baseline 100 µm; valid: > 0.
+    pub wavelength: f64,
+    /// Amplitude of an optional sinusoid along Y [m]. Baseline 0; valid: >= 0.
+    pub amplitude_y: f64,
+    /// Wavelength of the optional sinusoid along Y [m]. Baseline 100 µm; valid: > 0.
+    pub wavelength_y: f64,
+    /// Path of a `.npy` height grid, shape (n_y, n_x), heights in m (kind `file`).
+    pub path: Option<PathBuf>,
+    /// Grid spacing Δx [m]. Baseline 2 µm (paper); valid: > 0.
+    pub dx: f64,
+    /// Grid spacing Δy [m]. Baseline 2 µm (paper); valid: > 0.
+    pub dy: f64,
+    /// Grid columns n_x along X. `None` = sized from the run (model.md §9).
+    pub nx: Option<usize>,
+    /// Grid rows n_y along Y. `None` = sized from the run (model.md §9).
+    pub ny: Option<usize>,
+    /// Interpolation between grid nodes. Baseline: Catmull-Rom.
+    pub interpolation: InterpolationKind,
+}
+
+/// How the integrator chooses its step (paper §V; model.md §8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Policy {
+    /// The paper's fixed steps by regime: the reference (default).
+    #[default]
+    Paper,
+    /// Error-controlled steps by step doubling, within the tolerances of [`SolverParams`].
+    Adaptive,
+}
+
+/// Where the run starts (model.md §9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Start {
+    /// The paper's: level slider at rest, the pad over the highest disk point exactly on
+    /// the disk (default).
+    #[default]
+    Paper,
+    /// Every pad on the local disk at its static indentation, at rest.
+    Plane,
+}
+
+/// How an event's crossing time is found (model.md §8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum EventLocator {
+    /// Halving the step (the paper's "the step is made smaller").
+    Bisection,
+    /// Illinois regula falsi on re-integrated steps (default: same point, fewer steps).
+    #[default]
+    Illinois,
+}
+
+/// Integration and output (paper §V, model.md §8–9).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SolverParams {
+    /// Simulated duration T [s]. Baseline 0.8 ms; valid: > 0.
+    pub duration: f64,
+    /// Settling time [s]: statistics are taken over (settle_time, duration]. Baseline
+    /// 0.3 ms (model.md §9); valid: [0, duration).
+    pub settle_time: f64,
+    /// Output interval of the trajectory [s]. Baseline 10 ns; valid: > 0.
+    pub output_interval: f64,
+    /// Step policy. Baseline: the paper's fixed steps.
+    pub policy: Policy,
+    /// Paper policy: step while every pad flies or dives [s]. Baseline 1e-9 s (paper §V).
+    pub step_flying: f64,
+    /// Paper policy: step while any pad is in contact [s]. Baseline 1e-10 s (paper §V).
+    pub step_contact: f64,
+    /// Paper policy: step while any pad is jumping [s]. Baseline 2e-12 s (paper §V).
+    pub step_jumping: f64,
+    /// Adaptive policy: relative tolerance of the local error [-]. Baseline 1e-6;
+    /// valid: (0, 1).
+    pub rtol: f64,
+    /// Adaptive policy: absolute tolerance of z [m] (and of the pad heights that θ and φ
+    /// move, scaled by the slider's half length and width). Baseline 1e-13 m (a
+    /// thousandth of a nm); valid: > 0.
+    pub atol_position: f64,
+    /// Adaptive policy: absolute tolerance of ż [m/s] (scaled like `atol_position` for
+    /// the rates of θ and φ). Baseline 1e-7 m/s; valid: > 0.
+    pub atol_velocity: f64,
+    /// Adaptive policy: largest step [s]. Baseline 1e-7 s; valid: > 0.
+    pub max_step: f64,
+    /// Adaptive policy: land steps on the grid's cell edges under each pad, where the
+    /// interpolant's second derivative jumps (issue 9). Baseline: true.
+    pub land_on_cells: bool,
+    /// Event time tolerance, relative to the current step [-]. Baseline 1e-6
+    /// (model.md §8); valid: (0, 0.5).
+    pub event_tolerance: f64,
+    /// Event locator. Baseline: Illinois.
+    pub locator: EventLocator,
+    /// Chattering guard: most events allowed inside `chatter_window`. Baseline 200.
+    pub chatter_max_events: usize,
+    /// Chattering guard window [s]. Baseline 1 ns (model.md §8); valid: > 0.
+    pub chatter_window: f64,
+    /// Initial condition. Baseline: the paper's.
+    pub start: Start,
+}
+
+/// Everything one run needs (model.md §10).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct Params {
+    /// The slider body.
+    pub slider: SliderParams,
+    /// The suspension.
+    pub suspension: SuspensionParams,
+    /// The lubricant and its meniscus.
+    pub lubricant: LubricantParams,
+    /// The pad–disk contact.
+    pub contact: ContactParams,
+    /// The disk's motion.
+    pub disk: DiskParams,
+    /// The disk surface.
+    pub surface: SurfaceParams,
+    /// Integration and output.
+    pub solver: SolverParams,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self::paper_baseline()
+    }
+}
+
+impl Params {
+    /// The baseline of model.md §10: the paper's values where it prints them, the rest
+    /// chosen for a c. 2000 pico-size tripad slider.
+    #[must_use]
+    pub fn paper_baseline() -> Self {
+        Params {
+            slider: SliderParams {
+                mass: 1.6e-6,
+                length: 1.25e-3,
+                width: 1.0e-3,
+                inertia_pitch: None,
+                inertia_roll: None,
+                pad_depth: 0.152e-3,
+                pads: [
+                    Pad { x: -0.50e-3, y: 0.0 },
+                    Pad { x: 0.25e-3, y: 0.40e-3 },
+                    Pad { x: 0.25e-3, y: -0.40e-3 },
+                ],
+            },
+            suspension: SuspensionParams {
+                load: 1.0e-3,
+                stiffness: 20.0,
+                damping: 1.0e-4,
+                pitch_stiffness: 5.0e-5,
+                pitch_damping: 1.0e-10,
+                roll_stiffness: 5.0e-5,
+                roll_damping: 1.0e-10,
+            },
+            lubricant: LubricantParams {
+                surface_energy: 25.0e-3,
+                thickness: 2.0e-9,
+                contact_angle: 0.0,
+                filling_angle: None,
+                rupture: Rupture::Neck,
+                tilt: TiltModel::Vertical,
+            },
+            contact: ContactParams {
+                pad_radius: 5.0e-3,
+                slider_modulus: 385.0e9,
+                slider_poisson: 0.3,
+                disk_modulus: 70.4e9,
+                disk_poisson: 0.3,
+                damping_ratio: 0.1,
+                friction: 0.3,
+                law: ContactModel::Linear,
+            },
+            disk: DiskParams {
+                velocity: 10.0,
+                seek_speed: 0.0,
+            },
+            surface: SurfaceParams {
+                kind: SurfaceKind::Random,
+                rms: 1.0e-9,
+                lambda_star: 10.0,
+                acf: AcfShape::Exponential,
+                seed: 1,
+                amplitude: 1.0e-9,
+                wavelength: 100.0e-6,
+                amplitude_y: 0.0,
+                wavelength_y: 100.0e-6,
+                path: None,
+                dx: 2.0e-6,
+                dy: 2.0e-6,
+                nx: None,
+                ny: None,
+                interpolation: InterpolationKind::CatmullRom,
+            },
+            solver: SolverParams {
+                duration: 0.8e-3,
+                settle_time: 0.3e-3,
+                output_interval: 10.0e-9,
+                policy: Policy::Paper,
+                step_flying: 1.0e-9,
+                step_contact: 1.0e-10,
+                step_jumping: 2.0e-12,
+                rtol: 1.0e-6,
+                atol_position: 1.0e-13,
+                atol_velocity: 1.0e-7,
+                max_step: 1.0e-7,
+                land_on_cells: true,
+                event_tolerance: 1.0e-6,
+                locator: EventLocator::Illinois,
+                chatter_max_events: 200,
+                chatter_window: 1.0e-9,
+                start: Start::Paper,
+            },
+        }
+    }
+
+    /// Checks every field once; the error names the first bad field, its value and the
+    /// valid range.
+    ///
+    /// # Errors
+    /// [`SliderError::InvalidParameter`] for a value out of range, or
+    /// [`SliderError::Geometry`] for collinear pads.
+    pub fn validate(&self) -> Result<(), SliderError> {
+        let s = &self.slider;
+        positive("slider.mass", s.mass)?;
+        positive("slider.length", s.length)?;
+        positive("slider.width", s.width)?;
+        if let Some(i) = s.inertia_pitch {
+            positive("slider.inertia_pitch", i)?;
+        }
+        if let Some(i) = s.inertia_roll {
+            positive("slider.inertia_roll", i)?;
+        }
+        non_negative("slider.pad_depth", s.pad_depth)?;
+        for (k, p) in s.pads.iter().enumerate() {
+            let (fx, fy) = [
+                ("slider.pads[0].x", "slider.pads[0].y"),
+                ("slider.pads[1].x", "slider.pads[1].y"),
+                ("slider.pads[2].x", "slider.pads[2].y"),
+            ][k];
+            finite(fx, p.x)?;
+            finite(fy, p.y)?;
+        }
+        let [p1, p2, p3] = s.pads;
+        let area2 = (p2.x - p1.x) * (p3.y - p1.y) - (p3.x - p1.x) * (p2.y - p1.y);
+        let scale = (s.length * s.width).max(f64::MIN_POSITIVE);
+        if area2.abs() <= 1e-9 * scale {
+            return Err(SliderError::Geometry {
+                reason: "the three pads are collinear: the tripod cannot carry a moment",
+            });
+        }
+
+        let u = &self.suspension;
+        positive("suspension.load", u.load)?;
+        non_negative("suspension.stiffness", u.stiffness)?;
+        non_negative("suspension.damping", u.damping)?;
+        non_negative("suspension.pitch_stiffness", u.pitch_stiffness)?;
+        non_negative("suspension.pitch_damping", u.pitch_damping)?;
+        non_negative("suspension.roll_stiffness", u.roll_stiffness)?;
+        non_negative("suspension.roll_damping", u.roll_damping)?;
+
+        let l = &self.lubricant;
+        non_negative("lubricant.surface_energy", l.surface_energy)?;
+        positive("lubricant.thickness", l.thickness)?;
+        if !(l.contact_angle.is_finite()
+            && l.contact_angle >= 0.0
+            && l.contact_angle < std::f64::consts::PI)
+        {
+            return Err(SliderError::invalid(
+                "lubricant.contact_angle",
+                l.contact_angle,
+                "[0, π) rad",
+            ));
+        }
+        if let Some(f) = l.filling_angle {
+            positive("lubricant.filling_angle", f)?;
+        }
+
+        let c = &self.contact;
+        positive("contact.pad_radius", c.pad_radius)?;
+        positive("contact.slider_modulus", c.slider_modulus)?;
+        positive("contact.disk_modulus", c.disk_modulus)?;
+        for (field, nu) in [
+            ("contact.slider_poisson", c.slider_poisson),
+            ("contact.disk_poisson", c.disk_poisson),
+        ] {
+            if !(nu.is_finite() && nu > -1.0 && nu <= 0.5) {
+                return Err(SliderError::invalid(field, nu, "(-1, 0.5]"));
+            }
+        }
+        non_negative("contact.damping_ratio", c.damping_ratio)?;
+        non_negative("contact.friction", c.friction)?;
+
+        positive("disk.velocity", self.disk.velocity)?;
+        finite("disk.seek_speed", self.disk.seek_speed)?;
+
+        let f = &self.surface;
+        positive("surface.dx", f.dx)?;
+        positive("surface.dy", f.dy)?;
+        match f.kind {
+            SurfaceKind::Random => {
+                positive("surface.rms", f.rms)?;
+                positive("surface.lambda_star", f.lambda_star)?;
+            }
+            SurfaceKind::Sinusoidal => {
+                non_negative("surface.amplitude", f.amplitude)?;
+                positive("surface.wavelength", f.wavelength)?;
+                non_negative("surface.amplitude_y", f.amplitude_y)?;
+                positive("surface.wavelength_y", f.wavelength_y)?;
+            }
+            SurfaceKind::Flat => {}
+            SurfaceKind::File => {
+                if f.path.is_none() {
+                    return Err(SliderError::MissingField {
+                        field: "surface.path",
+                        reason: "surface.kind = \"file\" needs the path of a .npy height grid",
+                    });
+                }
+            }
+        }
+        for (field, n) in [("surface.nx", f.nx), ("surface.ny", f.ny)] {
+            if let Some(n) = n {
+                if n < 4 {
+                    return Err(SliderError::invalid(field, n as f64, "at least 4 nodes"));
+                }
+            }
+        }
+
+        let v = &self.solver;
+        positive("solver.duration", v.duration)?;
+        if !(v.settle_time.is_finite() && v.settle_time >= 0.0 && v.settle_time < v.duration) {
+            return Err(SliderError::invalid(
+                "solver.settle_time",
+                v.settle_time,
+                "[0, solver.duration)",
+            ));
+        }
+        positive("solver.output_interval", v.output_interval)?;
+        positive("solver.step_flying", v.step_flying)?;
+        positive("solver.step_contact", v.step_contact)?;
+        positive("solver.step_jumping", v.step_jumping)?;
+        if !(v.rtol.is_finite() && v.rtol > 0.0 && v.rtol < 1.0) {
+            return Err(SliderError::invalid("solver.rtol", v.rtol, "(0, 1)"));
+        }
+        positive("solver.atol_position", v.atol_position)?;
+        positive("solver.atol_velocity", v.atol_velocity)?;
+        positive("solver.max_step", v.max_step)?;
+        if !(v.event_tolerance.is_finite() && v.event_tolerance > 0.0 && v.event_tolerance < 0.5)
+        {
+            return Err(SliderError::invalid(
+                "solver.event_tolerance",
+                v.event_tolerance,
+                "(0, 0.5)",
+            ));
+        }
+        if v.chatter_max_events == 0 {
+            return Err(SliderError::invalid(
+                "solver.chatter_max_events",
+                0.0,
+                "at least 1",
+            ));
+        }
+        positive("solver.chatter_window", v.chatter_window)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn baseline_is_valid() {
+        Params::paper_baseline().validate().unwrap();
+    }
+
+    #[test]
+    fn inertias_follow_the_fixed_units() {
+        // model.md §10: I_θ = m a²/3 = 8.33e-13, I_φ = m c²/3 = 5.33e-13 kg m².
+        let s = Params::paper_baseline().slider;
+        approx::assert_relative_eq!(s.pitch_inertia(), 8.333_333e-13, max_relative = 1e-6);
+        approx::assert_relative_eq!(s.roll_inertia(), 5.333_333e-13, max_relative = 1e-6);
+    }
+
+    #[test]
+    fn bad_fields_are_named() {
+        let mut p = Params::paper_baseline();
+        p.slider.mass = -1.0;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("slider.mass") && e.contains("-1"), "{e}");
+
+        let mut p = Params::paper_baseline();
+        p.lubricant.thickness = f64::NAN;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("lubricant.thickness"), "{e}");
+
+        let mut p = Params::paper_baseline();
+        p.solver.settle_time = p.solver.duration;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("solver.settle_time"), "{e}");
+
+        let mut p = Params::paper_baseline();
+        p.slider.pads[1] = Pad { x: 0.25e-3, y: 0.0 };
+        p.slider.pads[2] = Pad { x: 1.0e-3, y: 0.0 };
+        assert!(matches!(p.validate(), Err(SliderError::Geometry { .. })));
+
+        let mut p = Params::paper_baseline();
+        p.surface.kind = SurfaceKind::File;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("surface.path"), "{e}");
+    }
+}

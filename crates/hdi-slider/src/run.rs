@@ -1,0 +1,510 @@
+//! One simulation run: initial state, the stepping loop with its regime switches, the
+//! statistics of model.md §9 and the sampled trajectory.
+
+use hdi_forces::Regime;
+use hdi_ode::{AdaptiveOptions, GillForm, Locator, OdeError, StepControl, StepOutcome, Stepper, StepperOptions};
+use hdi_surface::HeightField;
+
+use crate::disk::{Disk, build_disk, grid_size};
+use crate::error::SliderError;
+use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
+use crate::params::{EventLocator, Params, Policy, Start, SurfaceKind};
+use crate::statics::{equilibrium, solve3};
+use crate::summary::{EventCounts, PadSummary, Summary, Trajectory, Transition, Work, regime_index};
+use nalgebra::{Matrix3, Vector3};
+
+/// Sees every accepted step and every regime change of a run, without the run storing
+/// them. Every method has an empty default.
+pub trait Observer {
+    /// An accepted step from `t0` to `t1` [s], ending in state `y`, taken with the pads
+    /// in `regimes` (the regimes before any switch at `t1`).
+    fn on_step(&mut self, t0: f64, t1: f64, y: &State, regimes: &[Regime; 3]) {
+        let _ = (t0, t1, y, regimes);
+    }
+    /// A regime change of one pad.
+    fn on_transition(&mut self, transition: &Transition) {
+        let _ = transition;
+    }
+}
+
+/// The observer that sees nothing.
+impl Observer for () {}
+
+/// The result of one run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// Maxima, regime fractions, event counts, work.
+    pub summary: Summary,
+    /// The state and pad quantities at the output interval.
+    pub trajectory: Trajectory,
+    /// Every regime change of every pad, over the whole run.
+    pub transitions: Vec<Transition>,
+}
+
+/// A configured simulation: validated parameters and the disk built from them. Reuse it
+/// to run several times over the same disk.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    params: Params,
+    disk: Disk,
+}
+
+impl Simulation {
+    /// Validates the parameters and builds their disk (generating a random surface).
+    ///
+    /// # Errors
+    /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
+    pub fn new(params: Params) -> Result<Self, SliderError> {
+        params.validate()?;
+        let disk = build_disk(&params)?;
+        Ok(Simulation { params, disk })
+    }
+
+    /// A simulation over a disk of the caller's (the surface parameters are then only
+    /// kept as the record).
+    ///
+    /// # Errors
+    /// [`SliderError`] naming a bad parameter.
+    pub fn with_disk(params: Params, disk: Disk) -> Result<Self, SliderError> {
+        params.validate()?;
+        Ok(Simulation { params, disk })
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The disk.
+    #[must_use]
+    pub fn disk(&self) -> &Disk {
+        &self.disk
+    }
+
+    /// Runs the simulation.
+    ///
+    /// # Errors
+    /// [`SliderError::Chattering`] or [`SliderError::NonFinite`] when the run cannot go on.
+    pub fn run(&self) -> Result<Run, SliderError> {
+        self.run_with(&mut ())
+    }
+
+    /// Runs the simulation, showing every step and regime change to `observer`.
+    ///
+    /// # Errors
+    /// As [`Simulation::run`].
+    pub fn run_with<O: Observer + ?Sized>(&self, observer: &mut O) -> Result<Run, SliderError> {
+        Runner::new(&self.params, &self.disk)?.run(None, observer)
+    }
+
+    /// Runs the simulation from the state `y0` at t = 0 instead of the start of
+    /// `solver.start` (bridges and regimes follow from the gaps as at any start).
+    ///
+    /// # Errors
+    /// As [`Simulation::run`], and [`SliderError::NonFinite`] for a non-finite `y0`.
+    pub fn run_from<O: Observer + ?Sized>(&self, y0: State, observer: &mut O) -> Result<Run, SliderError> {
+        if y0.iter().any(|v| !v.is_finite()) {
+            return Err(SliderError::NonFinite {
+                t: 0.0,
+                regimes: "initial state".to_owned(),
+            });
+        }
+        Runner::new(&self.params, &self.disk)?.run(Some(y0), observer)
+    }
+}
+
+/// Runs one simulation of `params` (building its disk).
+///
+/// # Errors
+/// As [`Simulation::new`] and [`Simulation::run`].
+pub fn simulate(params: &Params) -> Result<Run, SliderError> {
+    Simulation::new(params.clone())?.run()
+}
+
+/// The initial state of model.md §9.
+///
+/// # Errors
+/// [`SliderError`] from the statics (plane start).
+pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<State, SliderError> {
+    let pads = sys.pads();
+    let s: Vec<f64> = pads.iter().map(|&(x, y)| disk.height(x, y)).collect();
+    match params.solver.start {
+        Start::Paper => {
+            // Level and at rest; the pad over the highest disk point sits on the disk.
+            let z0 = s.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            Ok(State::new(z0, 0.0, 0.0, 0.0, 0.0, 0.0))
+        }
+        Start::Plane => {
+            // Each pad on its local disk at its static indentation: z + xθ + yφ = s − δ.
+            let eq = equilibrium(params)?;
+            let a = Matrix3::new(
+                1.0, pads[0].0, pads[0].1, 1.0, pads[1].0, pads[1].1, 1.0, pads[2].0, pads[2].1,
+            );
+            let b = Vector3::new(
+                s[0] - eq.indentations[0],
+                s[1] - eq.indentations[1],
+                s[2] - eq.indentations[2],
+            );
+            let q = solve3(a, b)?;
+            Ok(State::new(q[0], q[1], q[2], 0.0, 0.0, 0.0))
+        }
+    }
+}
+
+/// The cubic Hermite interpolant on [0, 1] of values p0, p1 and scaled slopes m0 = h ṗ0,
+/// m1 = h ṗ1.
+#[inline]
+fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * p1 + (s3 - s2) * m1
+}
+
+/// Interior stationary points s ∈ (0, 1) of the cubic Hermite interpolant.
+fn hermite_stationary(p0: f64, m0: f64, p1: f64, m1: f64) -> [Option<f64>; 2] {
+    // d/ds = a s² + b s + c.
+    let a = 6.0 * p0 + 3.0 * m0 - 6.0 * p1 + 3.0 * m1;
+    let b = -6.0 * p0 - 4.0 * m0 + 6.0 * p1 - 2.0 * m1;
+    let c = m0;
+    let inside = |s: f64| (s > 0.0 && s < 1.0).then_some(s);
+    let scale = a.abs().max(b.abs()).max(c.abs());
+    if scale == 0.0 {
+        return [None, None];
+    }
+    if a.abs() <= 1e-12 * scale {
+        return if b == 0.0 { [None, None] } else { [inside(-c / b), None] };
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return [None, None];
+    }
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    let r1 = q / a;
+    let r2 = if q == 0.0 { None } else { inside(c / q) };
+    [inside(r1), r2]
+}
+
+/// The state of one run in progress.
+struct Runner<'a> {
+    params: &'a Params,
+    disk: &'a Disk,
+    sys: Tripad<'a>,
+}
+
+/// Accumulators of the statistics window.
+struct Window {
+    start: f64,
+    end: f64,
+    pads: [PadSummary; 3],
+    time: [[f64; 4]; 3],
+}
+
+impl Window {
+    fn new(start: f64, end: f64) -> Self {
+        let pad = PadSummary {
+            max_gap: f64::NEG_INFINITY,
+            min_gap: f64::INFINITY,
+            max_contact_pressure: 0.0,
+            regime_fractions: [0.0; 4],
+            events: EventCounts::default(),
+        };
+        Window {
+            start,
+            end,
+            pads: [pad; 3],
+            time: [[0.0; 4]; 3],
+        }
+    }
+
+    fn gap(&mut self, pad: usize, g: f64) {
+        let p = &mut self.pads[pad];
+        p.max_gap = p.max_gap.max(g);
+        p.min_gap = p.min_gap.min(g);
+    }
+}
+
+impl<'a> Runner<'a> {
+    fn new(params: &'a Params, disk: &'a Disk) -> Result<Self, SliderError> {
+        let sys = Tripad::new(params, disk)?;
+        Ok(Runner { params, disk, sys })
+    }
+
+    fn options(&self) -> StepperOptions<6> {
+        let v = &self.params.solver;
+        let control = match v.policy {
+            Policy::Paper => StepControl::Fixed,
+            Policy::Adaptive => {
+                let hl = 0.5 * self.params.slider.length;
+                let hw = 0.5 * self.params.slider.width;
+                let (p, r) = (v.atol_position, v.atol_velocity);
+                StepControl::Adaptive(AdaptiveOptions {
+                    rtol: v.rtol,
+                    atol: State::new(p, p / hl, p / hw, r, r / hl, r / hw),
+                    h_init: v.step_contact,
+                    ..AdaptiveOptions::default()
+                })
+            }
+        };
+        StepperOptions {
+            locator: match v.locator {
+                EventLocator::Bisection => Locator::Bisection,
+                EventLocator::Illinois => Locator::Illinois,
+            },
+            event_time_tol: v.event_tolerance,
+            chatter_max_events: v.chatter_max_events,
+            chatter_window: v.chatter_window,
+            control,
+            form: GillForm::Butcher,
+            ..StepperOptions::default()
+        }
+    }
+
+    /// The paper's step for the current regimes: the finest regime present sets it.
+    fn paper_step(&self) -> f64 {
+        let v = &self.params.solver;
+        if self.sys.regimes().contains(&Regime::Jumping) {
+            v.step_jumping
+        } else if self.sys.regimes().contains(&Regime::Contacting) {
+            v.step_contact
+        } else {
+            v.step_flying
+        }
+    }
+
+    /// Time [s] of the next cell edge that any pad crosses after `t`, if the disk is a
+    /// grid: there the interpolant's second derivative jumps.
+    fn next_cell_edge(&self, t: f64) -> f64 {
+        let Some((dx, dy)) = self.disk.breakpoint_spacing() else {
+            return f64::INFINITY;
+        };
+        let (v, u) = self.sys.speeds();
+        let mut next = f64::INFINITY;
+        for &(x, y) in self.sys.pads() {
+            for (pos, speed, d) in [(x, v, dx), (y, u, dy)] {
+                if speed == 0.0 {
+                    continue;
+                }
+                let now = pos + speed * t;
+                // Skip an edge we stand on (to a millionth of a cell's crossing time).
+                let eps = 1e-6 * d;
+                let edge = if speed > 0.0 {
+                    ((now + eps) / d).floor() * d + d
+                } else {
+                    ((now - eps) / d).ceil() * d - d
+                };
+                next = next.min(t + (edge - now) / speed);
+            }
+        }
+        next
+    }
+
+    fn map_ode(&self, e: OdeError) -> SliderError {
+        match e {
+            OdeError::Chattering { t, index, count, window } => SliderError::Chattering {
+                t,
+                pad: index / EVENTS_PER_PAD + 1,
+                function: EVENT_NAMES[index % EVENTS_PER_PAD],
+                count,
+                window,
+            },
+            OdeError::NonFinite { t } => SliderError::NonFinite {
+                t,
+                regimes: format!("{:?}", self.sys.regimes()),
+            },
+            other => SliderError::Ode(other),
+        }
+    }
+
+    /// Contact pressure of pad `i` [Pa] at kinematics `k` in regime `r`.
+    fn pressure(&self, i: usize, k: &PadKinematics, t: f64) -> f64 {
+        let f = self.sys.pad_force(i, k, t);
+        let a = self.sys.contacts()[i].contact_radius;
+        f.contact / (std::f64::consts::PI * a * a)
+    }
+
+    fn sample(&self, traj: &mut Trajectory, t: f64, y: &State) {
+        traj.t.push(t);
+        traj.z.push(y[0]);
+        traj.pitch.push(y[1]);
+        traj.roll.push(y[2]);
+        for i in 0..3 {
+            let k = self.sys.pad(i, t, y);
+            let f = self.sys.pad_force(i, &k, t);
+            let a = self.sys.contacts()[i].contact_radius;
+            traj.gap[i].push(k.gap);
+            traj.disk[i].push(k.disk);
+            traj.regime[i].push(self.sys.states[i].regime);
+            traj.force_z[i].push(f.z);
+            traj.pressure[i].push(f.contact / (std::f64::consts::PI * a * a));
+        }
+    }
+
+    fn run<O: Observer + ?Sized>(mut self, y0: Option<State>, observer: &mut O) -> Result<Run, SliderError> {
+        let v = &self.params.solver;
+        let (t_end, settle, dt_out) = (v.duration, v.settle_time, v.output_interval);
+        let y0 = match y0 {
+            Some(y) => y,
+            None => initial_state(self.params, &self.sys, self.disk)?,
+        };
+        self.sys.start(0.0, &y0);
+        let mut stepper = Stepper::new(&self.sys, 0.0, y0, self.options()).map_err(|e| self.map_ode(e))?;
+
+        let mut win = Window::new(settle, t_end);
+        let mut traj = Trajectory::default();
+        let n_out = (t_end / dt_out).floor() as usize + 1;
+        for c in [&mut traj.t, &mut traj.z, &mut traj.pitch, &mut traj.roll] {
+            c.reserve(n_out);
+        }
+        let mut transitions = Vec::new();
+        self.sample(&mut traj, 0.0, &y0);
+        let mut next_out = 1usize;
+
+        let mut t0 = 0.0;
+        let mut y_prev = y0;
+        let mut k1_prev = self.sys.pad(0, 0.0, &y0);
+        if settle == 0.0 {
+            for i in 0..3 {
+                win.gap(i, self.sys.pad(i, 0.0, &y0).gap);
+            }
+        }
+        let adaptive = matches!(v.policy, Policy::Adaptive);
+        loop {
+            let remaining = t_end - t0;
+            if remaining <= 1e-12 * t_end {
+                break;
+            }
+            let mut h = if adaptive { v.max_step } else { self.paper_step() };
+            if adaptive && v.land_on_cells {
+                h = h.min(self.next_cell_edge(t0) - t0);
+            }
+            h = h.min(remaining);
+            let during = self.sys.regimes();
+            // f(t0, y0) under the step's regimes: the step's first stage, cached.
+            let f0 = *stepper.derivative_or_eval(&self.sys);
+            let outcome = stepper.step(&self.sys, h).map_err(|e| self.map_ode(e))?;
+            let t1 = stepper.t();
+            let y1 = *stepper.y();
+            let k1 = self.sys.pad(0, t1, &y1);
+
+            // Statistics over the part of [t0, t1] inside the window.
+            let lo = t0.max(settle);
+            if t1 > lo {
+                for (i, r) in during.iter().enumerate() {
+                    win.time[i][regime_index(*r)] += t1 - lo;
+                }
+                let gaps = stepper.events();
+                for i in 0..3 {
+                    win.gap(i, gaps[EVENTS_PER_PAD * i + 1]);
+                }
+                // Pad 1's interior maximum from the cubic Hermite of its gap.
+                let hs = t1 - t0;
+                let (m0, m1) = (hs * k1_prev.gap_rate, hs * k1.gap_rate);
+                let mut candidates = hermite_stationary(k1_prev.gap, m0, k1.gap, m1).to_vec();
+                if t0 < settle {
+                    candidates.push(Some((settle - t0) / hs));
+                }
+                for s in candidates.into_iter().flatten() {
+                    if t0 + s * hs >= settle {
+                        win.gap(0, hermite(k1_prev.gap, m0, k1.gap, m1, s));
+                    }
+                }
+                let p_end = self.pressure(0, &k1, t1);
+                let p_start = if t0 >= settle { self.pressure(0, &k1_prev, t0) } else { 0.0 };
+                let pmax = &mut win.pads[0].max_contact_pressure;
+                *pmax = pmax.max(p_end).max(p_start);
+            }
+
+            // Output samples in (t0, t1], by cubic Hermite interpolation of the state;
+            // the derivatives at both ends are the stepper's own (the next step reuses f1).
+            let mut t_out = next_out as f64 * dt_out;
+            if t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
+                let f1 = *stepper.derivative_or_eval(&self.sys);
+                let hs = t1 - t0;
+                while t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
+                    let s = ((t_out - t0) / hs).clamp(0.0, 1.0);
+                    let y = State::from_fn(|r, _| hermite(y_prev[r], hs * f0[r], y1[r], hs * f1[r], s));
+                    self.sample(&mut traj, t_out, &y);
+                    next_out += 1;
+                    t_out = next_out as f64 * dt_out;
+                }
+            }
+            observer.on_step(t0, t1, &y1, &during);
+
+            if let StepOutcome::Event { .. } = outcome {
+                let changes = self.sys.settle_regimes(t1, &y1);
+                for (pad, (from, to)) in changes.into_iter().enumerate() {
+                    if from != to {
+                        let tr = Transition { t: t1, pad, from, to };
+                        if t1 >= settle {
+                            win.pads[pad].events.record(from, to);
+                        }
+                        observer.on_transition(&tr);
+                        transitions.push(tr);
+                    }
+                }
+                stepper.refresh_events(&self.sys);
+                if t1 >= settle {
+                    let p = self.pressure(0, &k1, t1);
+                    let pmax = &mut win.pads[0].max_contact_pressure;
+                    *pmax = pmax.max(p);
+                }
+            }
+            t0 = t1;
+            y_prev = y1;
+            k1_prev = k1;
+        }
+
+        let span = (win.end - win.start).max(f64::MIN_POSITIVE);
+        for (pad, time) in win.pads.iter_mut().zip(&win.time) {
+            for (f, t) in pad.regime_fractions.iter_mut().zip(time) {
+                *f = t / span;
+            }
+        }
+        let st = stepper.stats();
+        let summary = Summary {
+            z1max: win.pads[0].max_gap,
+            max_contact_pressure: win.pads[0].max_contact_pressure,
+            window_start: win.start,
+            window_end: win.end,
+            pads: win.pads,
+            work: Work {
+                steps: st.steps,
+                rejected: st.rejected,
+                rhs_calls: st.rhs_calls,
+                event_calls: st.event_calls,
+                events: st.events,
+                refinements: st.refinements,
+            },
+            seed: self.params.surface.seed,
+            grid: match self.disk {
+                Disk::Grid(s) => Some((s.nx(), s.ny())),
+                _ if self.params.surface.kind == SurfaceKind::Random => Some(grid_size(self.params)),
+                _ => None,
+            },
+        };
+        Ok(Run {
+            summary,
+            trajectory: traj,
+            transitions,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hermite_reproduces_cubics() {
+        // p(s) = s³ − s: p0 = 0, p1 = 0, p'(0) = −1, p'(1) = 2; stationary at 1/√3.
+        let (p0, m0, p1, m1) = (0.0, -1.0, 0.0, 2.0);
+        for s in [0.1, 0.5, 0.9] {
+            approx::assert_relative_eq!(hermite(p0, m0, p1, m1, s), s * s * s - s, max_relative = 1e-14);
+        }
+        let roots = hermite_stationary(p0, m0, p1, m1);
+        let found: Vec<f64> = roots.iter().flatten().copied().collect();
+        assert_eq!(found.len(), 1);
+        approx::assert_relative_eq!(found[0], 1.0 / 3f64.sqrt(), max_relative = 1e-14);
+    }
+}
