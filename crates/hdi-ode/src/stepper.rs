@@ -221,6 +221,7 @@ impl<const N: usize> Stepper<N> {
     /// The derivative f(t, y) at the current point, evaluated (and counted)
     /// if not cached. The next step reuses it, so asking for it (for cubic
     /// Hermite output) costs nothing extra.
+    #[inline]
     pub fn derivative_or_eval<S: System<N>>(&mut self, sys: &S) -> &SVector<f64, N> {
         if !self.f_valid {
             self.f = sys.rhs(self.t, &self.y);
@@ -282,6 +283,9 @@ impl<const N: usize> Stepper<N> {
         if !all_finite(self.f.as_slice()) {
             return Err(OdeError::NonFinite { t: self.t });
         }
+        if m == 0 && matches!(self.options.control, StepControl::Fixed) {
+            return self.fixed_step_without_events(sys, h);
+        }
         let start = Start {
             t: self.t,
             y: self.y,
@@ -310,6 +314,37 @@ impl<const N: usize> Stepper<N> {
             return Ok(StepOutcome::Advanced { t: self.t });
         }
         self.find_event(sys, &start, prop, tau, y1, q1)
+    }
+
+    /// The hot path of a fixed step with no event functions: no copies of
+    /// the start point, no event bookkeeping.
+    #[inline]
+    fn fixed_step_without_events<S: System<N>>(
+        &mut self,
+        sys: &S,
+        h: f64,
+    ) -> Result<StepOutcome, OdeError> {
+        let t1 = self.t + h;
+        if t1 <= self.t {
+            return Err(OdeError::StepTooSmall { t: self.t, h });
+        }
+        self.stats.rhs_calls += 3;
+        let (y1, q1) = match self.options.form {
+            GillForm::Butcher => (
+                gill_step_with_derivative(sys, self.t, &self.y, &self.f, h),
+                self.q,
+            ),
+            GillForm::Register => {
+                let (mut y, mut q) = (self.y, self.q);
+                gill_step_register_with_derivative(sys, self.t, &mut y, &mut q, &self.f, h);
+                (y, q)
+            }
+        };
+        if !all_finite(y1.as_slice()) {
+            return Err(OdeError::NonFinite { t: self.t });
+        }
+        self.commit(t1, y1, q1);
+        Ok(StepOutcome::Advanced { t: t1 })
     }
 
     /// Checks the trial step for crossings (with the optional scan), locates
