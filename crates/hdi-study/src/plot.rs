@@ -76,23 +76,32 @@ fn draw_coefficients(
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(55)
-        .build_cartesian_2d(0.0..8.0_f64, 0.0..1.18_f64)
+        .build_cartesian_2d(-0.5..7.5_f64, 0.0..1.32_f64)
         .map_err(e)?;
     chart
         .configure_mesh()
         .disable_x_mesh()
-        .x_labels(16)
+        .light_line_style(TRANSPARENT)
+        .x_labels(8)
         .x_label_formatter(&|x| {
-            // Labels at the bar groups' centres (i + 0.5) only.
-            let i = (x - 0.5).round();
-            if (x - 0.5 - i).abs() < 1e-6 && (0.0..8.0).contains(&i) {
+            // Eight key points on [−0.5, 7.5): the groups' centres 0..7.
+            let i = x.round();
+            if (x - i).abs() < 1e-9 && (0.0..8.0).contains(&i) {
                 let f = Factor::ALL[i as usize];
                 format!("x{} {}", f.index() + 1, f.symbol())
             } else {
                 String::new()
             }
         })
+        .x_desc("factor")
         .y_desc("normalised |a_i|")
+        .y_label_formatter(&|y| {
+            if *y <= 1.0 + 1e-9 {
+                format!("{y:.1}")
+            } else {
+                String::new()
+            }
+        })
         .label_style((FONT, 15))
         .axis_desc_style((FONT, 16))
         .draw()
@@ -124,6 +133,19 @@ fn draw_coefficients(
             })
             .collect();
         let color = bar_style(response, paper);
+        if !paper {
+            // A factor we did not fit (constant over the runs) has no bar: say
+            // so, lest it read as zero.
+            let missing = Factor::ALL
+                .iter()
+                .filter(|f| fit.coefficient(**f).is_none());
+            chart
+                .draw_series(missing.map(|f| {
+                    let x0 = f.index() as f64 - 0.4 + slot as f64 * bar_w;
+                    Text::new("n/a", (x0, 0.03), (FONT, 11).into_font().color(&color))
+                }))
+                .map_err(e)?;
+        }
         let label = format!(
             "{}, {}",
             response.description(),
@@ -131,7 +153,7 @@ fn draw_coefficients(
         );
         chart
             .draw_series(bars.into_iter().map(move |(i, v)| {
-                let x0 = i as f64 + 0.1 + slot as f64 * bar_w;
+                let x0 = i as f64 - 0.4 + slot as f64 * bar_w;
                 Rectangle::new([(x0, 0.0), (x0 + bar_w * 0.92, v)], color.filled())
             }))
             .map_err(e)?
@@ -244,7 +266,11 @@ pub fn plot_one_factor(
         } else {
             (x0 / 1.5, x0 * 1.5)
         };
+        let mut levels: Vec<f64> = all().map(|p| p.0).collect();
+        levels.sort_by(f64::total_cmp);
+        levels.dedup();
         let ctx = Ctx {
+            levels,
             plot,
             lines: &lines,
             failed,
@@ -271,6 +297,8 @@ struct Ctx<'a> {
     lines: &'a Lines,
     failed: usize,
     xs: (f64, f64),
+    /// The x values of the runs: the axis' tick marks.
+    levels: Vec<f64>,
 }
 
 /// A colour-blind-safe palette (Okabe & Ito 2008).
@@ -299,7 +327,8 @@ where
     let plot = ctx.plot;
     root.fill(&WHITE).map_err(e)?;
     let caption = if ctx.failed > 0 {
-        format!("{} ({} failed runs left out)", plot.title, ctx.failed)
+        let s = if ctx.failed == 1 { "" } else { "s" };
+        format!("{} ({} failed run{s} left out)", plot.title, ctx.failed)
     } else {
         plot.title.clone()
     };
@@ -317,11 +346,17 @@ where
         .margin(14)
         .x_label_area_size(45)
         .y_label_area_size(70)
-        .build_cartesian_2d((ctx.xs.0..ctx.xs.1).log_scale(), y_range)
+        .build_cartesian_2d(
+            (ctx.xs.0..ctx.xs.1)
+                .log_scale()
+                .with_key_points(ctx.levels.clone()),
+            y_range,
+        )
         .map_err(e)?;
     chart
         .configure_mesh()
         .x_desc(format!("{}, log scale", plot.x.axis_label()))
+        .light_line_style(RGBColor(235, 235, 235))
         .y_desc(y_desc)
         .label_style((FONT, 15))
         .axis_desc_style((FONT, 16))
@@ -349,7 +384,7 @@ where
                 "-" => format!("{} = {}", b.symbol(), trim(*level)),
                 u => format!("{} = {} {u}", b.symbol(), trim(*level)),
             },
-            None => "median".to_string(),
+            None => "median over seeds".to_string(),
         };
         chart
             .draw_series(LineSeries::new(
@@ -365,6 +400,17 @@ where
                     .map(|p| Circle::new((p.0, p.1), 3, color.filled())),
             )
             .map_err(e)?;
+    }
+    let banded = ctx.lines.values().any(|(_, p)| p.iter().any(|q| q.3 > q.2));
+    if banded {
+        let grey = RGBColor(120, 120, 120);
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(e)?
+            .label("band: min–max over seeds")
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 18, y + 5)], grey.mix(0.3).filled())
+            });
     }
     chart
         .configure_series_labels()

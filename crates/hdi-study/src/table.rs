@@ -70,19 +70,20 @@ impl TableOne {
     #[must_use]
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
-        let nm = self.filter.z1max_max * 1e9;
+        let hi = self.filter.z1max_max * 1e9;
         let lo = self.filter.z1max_min * 1e9;
         let _ = writeln!(s, "# Multiple regression coefficients (paper Table I)\n");
         let _ = writeln!(
             s,
-            "Fit of `log y_k = a_0k + Σ a_ik log x_i` over the runs with {lo} nm < z1max < {nm} nm \
-             (x_i in SI; ± one standard error). \"sign\" is ✓ when our sign is the paper's.\n"
+            "Fit of `log y_k = a_0k + Σ a_ik log x_i` over the runs with {lo} nm < z1max < {hi} nm \
+             (x_i in SI; ours ± one standard error). \"sign\" is ✓ when our sign is the paper's; \
+             (n.s.) marks an exponent within two standard errors of zero.\n"
         );
-        let _ = writeln!(
-            s,
-            "| i | factor | k = 1: z1max, ours | paper | sign | k = 2: contact pressure, ours | paper | sign |"
+        s.push_str(
+            "| i | factor | k = 1: z1max, ours | paper | sign \
+             | k = 2: contact pressure, ours | paper | sign |\n",
         );
-        let _ = writeln!(s, "|---|---|---:|---:|:-:|---:|---:|:-:|");
+        s.push_str("|---|---|---:|---:|:-:|---:|---:|:-:|\n");
         for f in Factor::ALL {
             let _ = write!(
                 s,
@@ -93,31 +94,29 @@ impl TableOne {
             );
             for r in Response::ALL {
                 let paper = f.paper_coefficient(r);
+                let paper_s = paper_fmt(r, paper);
                 match self.get(r).coefficient(f) {
                     Some(c) => {
-                        let sign = if c.value.signum() == paper.signum() {
+                        let mut sign = String::from(if c.value.signum() == paper.signum() {
                             "✓"
                         } else {
                             "✗"
-                        };
-                        let _ = write!(
-                            s,
-                            "| {} ± {} | {paper} | {sign} ",
-                            sig3(c.value),
-                            sig3(c.std_error)
-                        );
+                        });
+                        if c.value.abs() < 2.0 * c.std_error {
+                            sign.push_str(" (n.s.)");
+                        }
+                        let (v, e) = (sig3(c.value), sig3(c.std_error));
+                        let _ = write!(s, "| {v} ± {e} | {paper_s} | {sign} ");
                     }
                     None => {
-                        let _ = write!(s, "| (constant) | {paper} | – ");
+                        let _ = write!(s, "| (constant, not fitted) | {paper_s} | – ");
                     }
                 }
             }
-            let _ = writeln!(s, "|");
+            s.push_str("|\n");
         }
-        let _ = writeln!(s);
-        let _ = writeln!(s, "| | z1max | contact pressure |");
-        let _ = writeln!(s, "|---|---:|---:|");
         let (a, b) = (&self.z1max, &self.contact_pressure);
+        s.push_str("\n| | z1max | contact pressure |\n|---|---:|---:|\n");
         let _ = writeln!(
             s,
             "| multiple correlation R, ours | {:.3} | {:.3} |",
@@ -125,7 +124,7 @@ impl TableOne {
         );
         let _ = writeln!(
             s,
-            "| multiple correlation R, paper | {} | {} |",
+            "| multiple correlation R, paper | {:.2} | {:.2} |",
             Response::Z1max.paper_correlation(),
             Response::ContactPressure.paper_correlation()
         );
@@ -143,29 +142,36 @@ impl TableOne {
             sig3(b.intercept_std_error)
         );
         let agree = |g: &Regression| {
-            g.coefficients
+            let n = g
+                .coefficients
                 .iter()
                 .filter(|c| c.value.signum() == c.paper.signum())
-                .count()
+                .count();
+            format!("{n} of {}", g.coefficients.len())
         };
         let _ = writeln!(
             s,
-            "| signs agreeing with the paper | {} of {} | {} of {} |",
+            "| signs agreeing with the paper | {} | {} |",
             agree(a),
-            a.coefficients.len(),
-            agree(b),
-            b.coefficients.len()
+            agree(b)
         );
-        let ex = a.excluded;
-        let _ = writeln!(
-            s,
-            "\nOf {} runs: {} failed, {} outside the z1max filter, {} without a positive response (z1max fit).",
-            self.runs, ex.failed, ex.outside_filter, ex.non_positive_response
-        );
+        s.push('\n');
+        for g in [a, b] {
+            let ex = g.excluded;
+            let _ = writeln!(
+                s,
+                "- {}: of {} runs, {} failed, {} outside the z1max filter, {} without a positive response.",
+                g.response.description(),
+                self.runs,
+                ex.failed,
+                ex.outside_filter,
+                ex.non_positive_response
+            );
+        }
         for d in &a.dropped {
             let _ = writeln!(
                 s,
-                "\n- {} ({}) = {:e} {}: {}",
+                "- {} ({}) = {:e} {}: {}",
                 d.factor.description(),
                 d.factor.symbol(),
                 d.value,
@@ -174,6 +180,15 @@ impl TableOne {
             );
         }
         s
+    }
+}
+
+/// A paper value as Table I prints it: two decimals for z1max, three for the
+/// pressure.
+fn paper_fmt(r: Response, v: f64) -> String {
+    match r {
+        Response::Z1max => format!("{v:.2}"),
+        Response::ContactPressure => format!("{v:.3}"),
     }
 }
 

@@ -401,7 +401,20 @@ fn outputs_are_written() {
         title: "Max bouncing height against λ* for several σ (paper Fig. 8)".into(),
     };
     plot_one_factor(&fig, &grid.records, &spec).unwrap();
-    for path in [svg, fig] {
+    // Complete contact (z1max ≤ 0) and a failed run: a linear y axis, and the
+    // caption counts the failure.
+    let mut mixed = grid.records.clone();
+    for r in mixed.iter_mut().filter(|r| r.value(Factor::Rms) < 0.6e-9) {
+        if let Ok(o) = &mut r.result {
+            o.z1max = -0.0135e-9 * (1.0 + r.index as f64 / 10.0);
+        }
+    }
+    mixed[0].result = Err("chattering".into());
+    let fig9 = dir.path().join("fig9.svg");
+    plot_one_factor(&fig9, &mixed, &OneFactorPlot { by: None, ..spec }).unwrap();
+    let text = std::fs::read_to_string(&fig9).unwrap();
+    assert!(text.contains("linear scale") && text.contains("1 failed run left out"));
+    for path in [svg, fig, fig9] {
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(
             text.starts_with("<svg") && text.contains("<text"),
@@ -411,7 +424,7 @@ fn outputs_are_written() {
     }
     // Leave copies for a person to look at when asked to.
     if let Ok(out) = std::env::var("HDI_STUDY_PLOTS") {
-        for name in ["coefficients.svg", "fig8.svg", "regression.md"] {
+        for name in ["coefficients.svg", "fig8.svg", "fig9.svg", "regression.md"] {
             std::fs::copy(dir.path().join(name), Path::new(&out).join(name)).unwrap();
         }
     }
