@@ -3,8 +3,8 @@
 
 use approx::assert_relative_eq;
 use hdi_slider::{
-    Disk, Linearised, ModeKind, Params, Policy, Regime, Simulation, Start, State, SurfaceKind, equilibrium,
-    rigid_contact_forces,
+    Disk, Linearised, ModeKind, Params, Policy, Regime, Simulation, Start, State, SurfaceKind,
+    equilibrium, rigid_contact_forces,
 };
 
 /// A flat-disk run of the baseline from the plane start, long enough for the slowest
@@ -57,7 +57,12 @@ fn frictionless_slider_settles_to_the_hertz_indentation() {
         assert_relative_eq!(-gap, 4.569e-9, max_relative = 1e-3);
     }
     // Level: |θ|, |φ| below 1e-12 rad (a millionth of the friction pitch below).
-    assert!(y[1].abs() < 1e-12 && y[2].abs() < 1e-12, "pitch {} roll {}", y[1], y[2]);
+    assert!(
+        y[1].abs() < 1e-12 && y[2].abs() < 1e-12,
+        "pitch {} roll {}",
+        y[1],
+        y[2]
+    );
 }
 
 #[test]
@@ -139,7 +144,11 @@ fn free_vibration_matches_the_linearised_modes() {
             0.0,
         );
         let run = sim.run_from(y0, &mut ()).unwrap();
-        assert!(run.transitions.is_empty(), "{:?}: a pad left the disk", mode.kind);
+        assert!(
+            run.transitions.is_empty(),
+            "{:?}: a pad left the disk",
+            mode.kind
+        );
         let tr = &run.trajectory;
         let x = match mode.kind {
             ModeKind::Bounce => &tr.z,
@@ -149,7 +158,11 @@ fn free_vibration_matches_the_linearised_modes() {
         let c = crossings(&tr.t, x);
         let f = (c.len() - 1) as f64 / (c[c.len() - 1] - c[0]);
         assert_relative_eq!(f, mode.frequency, max_relative = 1e-5);
-        assert!(tr.regime.iter().all(|r| r.iter().all(|&g| g == Regime::Contacting)));
+        assert!(
+            tr.regime
+                .iter()
+                .all(|r| r.iter().all(|&g| g == Regime::Contacting))
+        );
     }
     let find = |k| modes.iter().find(|m| m.kind == k).unwrap().frequency;
     // model.md §10's figures: about 141, 69 and 80 kHz.
@@ -180,7 +193,9 @@ fn roll_stays_zero_over_a_disk_symmetric_in_y() {
     p.solver.settle_time = 0.0;
     p.surface.nx = Some(600);
     p.surface.ny = Some(600);
-    let Disk::Grid(g) = hdi_slider::build_disk(&p).unwrap() else { unreachable!() };
+    let Disk::Grid(g) = hdi_slider::build_disk(&p).unwrap() else {
+        unreachable!()
+    };
     let (nx, ny) = (g.nx(), g.ny());
     let mut h = g.heights().to_vec();
     for j in 1..=ny / 2 {
@@ -189,10 +204,24 @@ fn roll_stays_zero_over_a_disk_symmetric_in_y() {
         }
     }
     let mirrored = hdi_surface::Surface::from_heights(nx, ny, g.dx(), g.dy(), h).unwrap();
-    let run = Simulation::with_disk(p, Disk::Grid(mirrored)).unwrap().run().unwrap();
-    let max_roll = run.trajectory.roll.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-    let max_pitch = run.trajectory.pitch.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    let run = Simulation::with_disk(p, Disk::Grid(mirrored))
+        .unwrap()
+        .run()
+        .unwrap();
+    let max_roll = run
+        .trajectory
+        .roll
+        .iter()
+        .fold(0.0f64, |m, r| m.max(r.abs()));
+    let max_pitch = run
+        .trajectory
+        .pitch
+        .iter()
+        .fold(0.0f64, |m, r| m.max(r.abs()));
     assert!(max_pitch > 1e-7, "the disk should move the slider");
     // Round-off only: the two pads' stencils hold the same numbers in mirrored order.
-    assert!(max_roll <= 1e-12 * max_pitch, "roll {max_roll} pitch {max_pitch}");
+    assert!(
+        max_roll <= 1e-12 * max_pitch,
+        "roll {max_roll} pitch {max_pitch}"
+    );
 }

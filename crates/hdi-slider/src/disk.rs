@@ -61,15 +61,14 @@ pub fn grid_size(params: &Params) -> (usize, usize) {
     let f = &params.surface;
     let t = params.solver.duration;
     let lambda = f.lambda_star * f.dx;
-    let cells = |len: f64, d: f64| (len / d).ceil().max(1.0) as usize;
+    // A hair of slack so that 1 mm / 2 µm is 500 cells, not 501 by round-off.
+    let cells = |len: f64, d: f64| (len / d - 1e-9).ceil().max(1.0) as usize;
     let long = params.disk.velocity * t + params.slider.length;
     let wide = params.slider.width + params.disk.seek_speed.abs() * t;
-    let nx = f
-        .nx
-        .unwrap_or_else(|| smooth_size(cells(long, f.dx).max(cells(8.0 * lambda, f.dx))));
-    let ny = f
-        .ny
-        .unwrap_or_else(|| smooth_size(cells(wide, f.dy).max(cells(8.0 * lambda, f.dy))));
+    let nx =
+        f.nx.unwrap_or_else(|| smooth_size(cells(long, f.dx).max(cells(8.0 * lambda, f.dx))));
+    let ny =
+        f.ny.unwrap_or_else(|| smooth_size(cells(wide, f.dy).max(cells(8.0 * lambda, f.dy))));
     (nx, ny)
 }
 
@@ -112,7 +111,9 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
                 dy: f.dy,
             };
             Ok(Disk::Grid(
-                generator.generate(f.seed)?.with_interpolation(interpolation(f.interpolation)),
+                generator
+                    .generate(f.seed)?
+                    .with_interpolation(interpolation(f.interpolation)),
             ))
         }
         SurfaceKind::File => {
@@ -121,7 +122,8 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
                 reason: "surface.kind = \"file\" needs the path of a .npy height grid",
             })?;
             Ok(Disk::Grid(
-                Surface::read_npy(path, f.dx, f.dy)?.with_interpolation(interpolation(f.interpolation)),
+                Surface::read_npy(path, f.dx, f.dy)?
+                    .with_interpolation(interpolation(f.interpolation)),
             ))
         }
     }

@@ -68,16 +68,18 @@ pub use error::SliderError;
 pub use modal::{Linearised, Mode, ModeKind};
 pub use model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
 pub use params::{
-    AcfShape, ContactModel, ContactParams, DiskParams, EventLocator, InterpolationKind, LubricantParams, Pad,
-    Params, Policy, Rupture, SliderParams, SolverParams, Start, SuspensionParams, SurfaceKind, SurfaceParams,
-    TiltModel,
+    AcfShape, ContactModel, ContactParams, DiskParams, EventLocator, InterpolationKind,
+    LubricantParams, Pad, Params, Policy, Rupture, SliderParams, SolverParams, Start, SurfaceKind,
+    SurfaceParams, SuspensionParams, TiltModel,
 };
 pub use run::{Observer, Run, Simulation, initial_state, simulate};
 pub use statics::{
-    Equilibrium, PadContact, equilibrium, hertz, load_shares, meniscus_force, pad_contacts, rigid_contact_forces,
+    Equilibrium, PadContact, equilibrium, hertz, load_shares, meniscus_force, pad_contacts,
+    rigid_contact_forces,
 };
 pub use summary::{
-    EventCounts, PadSummary, REGIMES, Summary, Trajectory, Transition, Work, regime_index, regime_name,
+    EventCounts, PadSummary, REGIMES, Summary, Trajectory, Transition, Work, regime_index,
+    regime_name,
 };
 
 /// The regimes of a pad, from [`hdi_forces`].

@@ -62,11 +62,8 @@ impl Linearised {
             u.pitch_stiffness,
             u.roll_stiffness,
         ));
-        let mut c = Matrix3::from_diagonal(&Vector3::new(
-            u.damping,
-            u.pitch_damping,
-            u.roll_damping,
-        ));
+        let mut c =
+            Matrix3::from_diagonal(&Vector3::new(u.damping, u.pitch_damping, u.roll_damping));
         for (pad, pc) in s.pads.iter().zip(&pads) {
             // Pad i pushes F_c = −k g − c ġ, g = aᵀq, along b = (1, x − eμcosκ, y − eμsinκ).
             let a = Vector3::new(1.0, pad.x, pad.y);
@@ -94,7 +91,8 @@ impl Linearised {
         let d = minv * self.damping;
         // Full first-order system for the damped frequencies.
         let mut big = Matrix6::zeros();
-        big.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
+        big.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&Matrix3::identity());
         big.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-a));
         big.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-d));
         let mut damped: Vec<(f64, f64)> = big
@@ -124,7 +122,9 @@ impl Linearised {
                     shape[1].abs() * half_length,
                     shape[2].abs() * half_width,
                 ];
-                let top = (0..3).max_by(|&i, &j| weights[i].total_cmp(&weights[j])).unwrap_or(0);
+                let top = (0..3)
+                    .max_by(|&i, &j| weights[i].total_cmp(&weights[j]))
+                    .unwrap_or(0);
                 let kind = [ModeKind::Bounce, ModeKind::Pitch, ModeKind::Roll][top];
                 let scale = weights[top].max(f64::MIN_POSITIVE);
                 let (wd, wn) = damped.get(n).copied().unwrap_or((w, w));
@@ -132,7 +132,11 @@ impl Linearised {
                     kind,
                     frequency: w / (2.0 * std::f64::consts::PI),
                     damped_frequency: wd / (2.0 * std::f64::consts::PI),
-                    damping_ratio: if wn > 0.0 { (1.0 - (wd / wn).powi(2)).max(0.0).sqrt() } else { 0.0 },
+                    damping_ratio: if wn > 0.0 {
+                        (1.0 - (wd / wn).powi(2)).max(0.0).sqrt()
+                    } else {
+                        0.0
+                    },
                     shape: shape / scale,
                 }
             })
@@ -168,9 +172,21 @@ mod tests {
         assert_relative_eq!(find(ModeKind::Bounce).frequency, 141e3, max_relative = 5e-3);
         assert_relative_eq!(find(ModeKind::Pitch).frequency, 69e3, max_relative = 5e-3);
         assert_relative_eq!(find(ModeKind::Roll).frequency, 80e3, max_relative = 5e-3);
-        assert_relative_eq!(find(ModeKind::Bounce).damped_frequency, 140.0e3, max_relative = 5e-3);
-        assert_relative_eq!(find(ModeKind::Pitch).damped_frequency, 68.9e3, max_relative = 5e-3);
-        assert_relative_eq!(find(ModeKind::Roll).damped_frequency, 79.5e3, max_relative = 5e-3);
+        assert_relative_eq!(
+            find(ModeKind::Bounce).damped_frequency,
+            140.0e3,
+            max_relative = 5e-3
+        );
+        assert_relative_eq!(
+            find(ModeKind::Pitch).damped_frequency,
+            68.9e3,
+            max_relative = 5e-3
+        );
+        assert_relative_eq!(
+            find(ModeKind::Roll).damped_frequency,
+            79.5e3,
+            max_relative = 5e-3
+        );
     }
 
     #[test]

@@ -2,7 +2,9 @@
 
 use nalgebra::SVector;
 
-use hdi_forces::{ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime, RuptureCriterion, Tilt};
+use hdi_forces::{
+    ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime, RuptureCriterion, Tilt,
+};
 use hdi_ode::System;
 use hdi_surface::HeightField;
 
@@ -68,7 +70,8 @@ impl<'d> Tripad<'d> {
         let contacts = pad_contacts(params)?;
         let l = &params.lubricant;
         let c = &params.contact;
-        let mut meniscus = Meniscus::new(c.pad_radius, l.surface_energy, l.contact_angle, l.thickness)?;
+        let mut meniscus =
+            Meniscus::new(c.pad_radius, l.surface_energy, l.contact_angle, l.thickness)?;
         if let Some(phi0) = l.filling_angle {
             meniscus = meniscus.with_filling_angle(phi0)?;
         }
@@ -93,14 +96,20 @@ impl<'d> Tripad<'d> {
                     ContactLaw::hunt_crossley_matching(pc.stiffness, pc.damping, pc.indentation)?
                 }
             };
-            Ok(PadLaw::new(meniscus, contact, c.friction, kappa, tilt, rupture)?)
+            Ok(PadLaw::new(
+                meniscus, contact, c.friction, kappa, tilt, rupture,
+            )?)
         };
         let laws = [law(&contacts[0])?, law(&contacts[1])?, law(&contacts[2])?];
         let s = &params.slider;
         let u = &params.suspension;
         Ok(Tripad {
             disk,
-            pads: [(s.pads[0].x, s.pads[0].y), (s.pads[1].x, s.pads[1].y), (s.pads[2].x, s.pads[2].y)],
+            pads: [
+                (s.pads[0].x, s.pads[0].y),
+                (s.pads[1].x, s.pads[1].y),
+                (s.pads[2].x, s.pads[2].y),
+            ],
             depth: s.pad_depth,
             mass: s.mass,
             inertia_pitch: s.pitch_inertia(),
@@ -127,7 +136,11 @@ impl<'d> Tripad<'d> {
     /// The regime of each pad.
     #[must_use]
     pub fn regimes(&self) -> [Regime; 3] {
-        [self.states[0].regime, self.states[1].regime, self.states[2].regime]
+        [
+            self.states[0].regime,
+            self.states[1].regime,
+            self.states[2].regime,
+        ]
     }
 
     /// The static contact of each pad (its k_d, c_d, a_H).
@@ -272,7 +285,9 @@ mod tests {
         sys.start(0.0, &y);
         assert!(sys.regimes().iter().all(|r| *r == Regime::Contacting));
         let e = p.slider.pad_depth;
-        let forces: Vec<PadForce> = (0..3).map(|i| sys.pad_force(i, &sys.pad(i, 0.0, &y), 0.0)).collect();
+        let forces: Vec<PadForce> = (0..3)
+            .map(|i| sys.pad_force(i, &sys.pad(i, 0.0, &y), 0.0))
+            .collect();
         // Position of pad i's bottom for (z, θ, φ), linear kinematics: p = (x + e θ, y + e φ, z + xθ + yφ) − (0,0,e).
         let pos = |i: usize, q: [f64; 3]| {
             let (x, yy) = sys.pads[i];
@@ -280,7 +295,11 @@ mod tests {
         };
         let q0 = [y[0], y[1], y[2]];
         let f = sys.rhs(0.0, &y);
-        let qgen = [f[3] * p.slider.mass, f[4] * p.slider.pitch_inertia(), f[5] * p.slider.roll_inertia()];
+        let qgen = [
+            f[3] * p.slider.mass,
+            f[4] * p.slider.pitch_inertia(),
+            f[5] * p.slider.roll_inertia(),
+        ];
         for (k, h) in [(0usize, 1e-12), (1, 1e-9), (2, 1e-9)] {
             let mut qp = q0;
             qp[k] += h;

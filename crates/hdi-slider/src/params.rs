@@ -342,15 +342,16 @@ pub struct SolverParams {
     pub step_contact: f64,
     /// Paper policy: step while any pad is jumping [s]. Baseline 2e-12 s (paper §V).
     pub step_jumping: f64,
-    /// Adaptive policy: relative tolerance of the local error [-]. Baseline 1e-6;
-    /// valid: (0, 1).
+    /// Adaptive policy: relative tolerance of the local error [-]. Baseline 1e-11
+    /// (tight enough to follow the paper's fixed steps through chaotic bouncing:
+    /// `docs/performance.md`); valid: (0, 1).
     pub rtol: f64,
     /// Adaptive policy: absolute tolerance of z [m] (and of the pad heights that θ and φ
-    /// move, scaled by the slider's half length and width). Baseline 1e-13 m (a
-    /// thousandth of a nm); valid: > 0.
+    /// move, scaled by the slider's half length and width). Baseline 1e-18 m (a
+    /// billionth of a nm, to go with `rtol` on nm-scale heights); valid: > 0.
     pub atol_position: f64,
     /// Adaptive policy: absolute tolerance of ż [m/s] (scaled like `atol_position` for
-    /// the rates of θ and φ). Baseline 1e-7 m/s; valid: > 0.
+    /// the rates of θ and φ). Baseline 1e-12 m/s; valid: > 0.
     pub atol_velocity: f64,
     /// Adaptive policy: largest step [s]. Baseline 1e-7 s; valid: > 0.
     pub max_step: f64,
@@ -411,9 +412,18 @@ impl Params {
                 inertia_roll: None,
                 pad_depth: 0.152e-3,
                 pads: [
-                    Pad { x: -0.50e-3, y: 0.0 },
-                    Pad { x: 0.25e-3, y: 0.40e-3 },
-                    Pad { x: 0.25e-3, y: -0.40e-3 },
+                    Pad {
+                        x: -0.50e-3,
+                        y: 0.0,
+                    },
+                    Pad {
+                        x: 0.25e-3,
+                        y: 0.40e-3,
+                    },
+                    Pad {
+                        x: 0.25e-3,
+                        y: -0.40e-3,
+                    },
                 ],
             },
             suspension: SuspensionParams {
@@ -472,9 +482,9 @@ impl Params {
                 step_flying: 1.0e-9,
                 step_contact: 1.0e-10,
                 step_jumping: 2.0e-12,
-                rtol: 1.0e-6,
-                atol_position: 1.0e-13,
-                atol_velocity: 1.0e-7,
+                rtol: 1.0e-11,
+                atol_position: 1.0e-18,
+                atol_velocity: 1.0e-12,
                 max_step: 1.0e-7,
                 land_on_cells: true,
                 event_tolerance: 1.0e-6,
@@ -617,8 +627,7 @@ impl Params {
         positive("solver.atol_position", v.atol_position)?;
         positive("solver.atol_velocity", v.atol_velocity)?;
         positive("solver.max_step", v.max_step)?;
-        if !(v.event_tolerance.is_finite() && v.event_tolerance > 0.0 && v.event_tolerance < 0.5)
-        {
+        if !(v.event_tolerance.is_finite() && v.event_tolerance > 0.0 && v.event_tolerance < 0.5) {
             return Err(SliderError::invalid(
                 "solver.event_tolerance",
                 v.event_tolerance,

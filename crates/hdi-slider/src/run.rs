@@ -2,7 +2,9 @@
 //! statistics of model.md §9 and the sampled trajectory.
 
 use hdi_forces::Regime;
-use hdi_ode::{AdaptiveOptions, GillForm, Locator, OdeError, StepControl, StepOutcome, Stepper, StepperOptions};
+use hdi_ode::{
+    AdaptiveOptions, GillForm, Locator, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
+};
 use hdi_surface::HeightField;
 
 use crate::disk::{Disk, build_disk, grid_size};
@@ -10,7 +12,9 @@ use crate::error::SliderError;
 use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
 use crate::params::{EventLocator, Params, Policy, Start, SurfaceKind};
 use crate::statics::{equilibrium, solve3};
-use crate::summary::{EventCounts, PadSummary, Summary, Trajectory, Transition, Work, regime_index};
+use crate::summary::{
+    EventCounts, PadSummary, Summary, Trajectory, Transition, Work, regime_index,
+};
 use nalgebra::{Matrix3, Vector3};
 
 /// Sees every accepted step and every regime change of a run, without the run storing
@@ -103,7 +107,11 @@ impl Simulation {
     ///
     /// # Errors
     /// As [`Simulation::run`], and [`SliderError::NonFinite`] for a non-finite `y0`.
-    pub fn run_from<O: Observer + ?Sized>(&self, y0: State, observer: &mut O) -> Result<Run, SliderError> {
+    pub fn run_from<O: Observer + ?Sized>(
+        &self,
+        y0: State,
+        observer: &mut O,
+    ) -> Result<Run, SliderError> {
         if y0.iter().any(|v| !v.is_finite()) {
             return Err(SliderError::NonFinite {
                 t: 0.0,
@@ -158,31 +166,70 @@ pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<S
 fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
     let s2 = s * s;
     let s3 = s2 * s;
-    (2.0 * s3 - 3.0 * s2 + 1.0) * p0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * p1 + (s3 - s2) * m1
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (-2.0 * s3 + 3.0 * s2) * p1
+        + (s3 - s2) * m1
 }
 
-/// Interior stationary points s ∈ (0, 1) of the cubic Hermite interpolant.
-fn hermite_stationary(p0: f64, m0: f64, p1: f64, m1: f64) -> [Option<f64>; 2] {
-    // d/ds = a s² + b s + c.
-    let a = 6.0 * p0 + 3.0 * m0 - 6.0 * p1 + 3.0 * m1;
-    let b = -6.0 * p0 - 4.0 * m0 + 6.0 * p1 - 2.0 * m1;
-    let c = m0;
-    let inside = |s: f64| (s > 0.0 && s < 1.0).then_some(s);
+/// Monomial coefficients (a0, a1, a2, a3) of the cubic Hermite interpolant on [0, 1]
+/// of values p0, p1 and scaled slopes m0, m1: p(s) = a0 + a1 s + a2 s² + a3 s³.
+#[inline]
+fn hermite_coefficients(p0: f64, m0: f64, p1: f64, m1: f64) -> [f64; 4] {
+    [
+        p0,
+        m0,
+        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
+        2.0 * p0 + m0 - 2.0 * p1 + m1,
+    ]
+}
+
+/// Roots in (0, 1) of a s² + b s + c, by the numerically stable formula.
+fn unit_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
+    let inside = |s: f64| (s.is_finite() && s > 0.0 && s < 1.0).then_some(s);
     let scale = a.abs().max(b.abs()).max(c.abs());
     if scale == 0.0 {
         return [None, None];
     }
     if a.abs() <= 1e-12 * scale {
-        return if b == 0.0 { [None, None] } else { [inside(-c / b), None] };
+        return if b == 0.0 {
+            [None, None]
+        } else {
+            [inside(-c / b), None]
+        };
     }
     let disc = b * b - 4.0 * a * c;
     if disc < 0.0 {
         return [None, None];
     }
     let q = -0.5 * (b + b.signum() * disc.sqrt());
-    let r1 = q / a;
     let r2 = if q == 0.0 { None } else { inside(c / q) };
-    [inside(r1), r2]
+    [inside(q / a), r2]
+}
+
+/// Interior stationary points s ∈ (0, 1) of the cubic Hermite interpolant.
+fn hermite_stationary(p0: f64, m0: f64, p1: f64, m1: f64) -> [Option<f64>; 2] {
+    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
+    unit_roots(3.0 * a3, 2.0 * a2, a1)
+}
+
+/// Interior stationary points s ∈ (0, 1) of the linear contact force
+/// F(s) = −k g(s) − (c/h) g'(s) along the cubic Hermite g of a step of length h.
+fn contact_force_stationary(
+    p0: f64,
+    m0: f64,
+    p1: f64,
+    m1: f64,
+    k: f64,
+    c_over_h: f64,
+) -> [Option<f64>; 2] {
+    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
+    // F'(s) = −k (a1 + 2 a2 s + 3 a3 s²) − (c/h)(2 a2 + 6 a3 s).
+    unit_roots(
+        -3.0 * k * a3,
+        -2.0 * k * a2 - 6.0 * c_over_h * a3,
+        -k * a1 - 2.0 * c_over_h * a2,
+    )
 }
 
 /// The state of one run in progress.
@@ -301,7 +348,12 @@ impl<'a> Runner<'a> {
 
     fn map_ode(&self, e: OdeError) -> SliderError {
         match e {
-            OdeError::Chattering { t, index, count, window } => SliderError::Chattering {
+            OdeError::Chattering {
+                t,
+                index,
+                count,
+                window,
+            } => SliderError::Chattering {
                 t,
                 pad: index / EVENTS_PER_PAD + 1,
                 function: EVENT_NAMES[index % EVENTS_PER_PAD],
@@ -340,7 +392,11 @@ impl<'a> Runner<'a> {
         }
     }
 
-    fn run<O: Observer + ?Sized>(mut self, y0: Option<State>, observer: &mut O) -> Result<Run, SliderError> {
+    fn run<O: Observer + ?Sized>(
+        mut self,
+        y0: Option<State>,
+        observer: &mut O,
+    ) -> Result<Run, SliderError> {
         let v = &self.params.solver;
         let (t_end, settle, dt_out) = (v.duration, v.settle_time, v.output_interval);
         let y0 = match y0 {
@@ -348,7 +404,8 @@ impl<'a> Runner<'a> {
             None => initial_state(self.params, &self.sys, self.disk)?,
         };
         self.sys.start(0.0, &y0);
-        let mut stepper = Stepper::new(&self.sys, 0.0, y0, self.options()).map_err(|e| self.map_ode(e))?;
+        let mut stepper =
+            Stepper::new(&self.sys, 0.0, y0, self.options()).map_err(|e| self.map_ode(e))?;
 
         let mut win = Window::new(settle, t_end);
         let mut traj = Trajectory::default();
@@ -374,7 +431,11 @@ impl<'a> Runner<'a> {
             if remaining <= 1e-12 * t_end {
                 break;
             }
-            let mut h = if adaptive { v.max_step } else { self.paper_step() };
+            let mut h = if adaptive {
+                v.max_step
+            } else {
+                self.paper_step()
+            };
             if adaptive && v.land_on_cells {
                 h = h.min(self.next_cell_edge(t0) - t0);
             }
@@ -409,10 +470,39 @@ impl<'a> Runner<'a> {
                         win.gap(0, hermite(k1_prev.gap, m0, k1.gap, m1, s));
                     }
                 }
-                let p_end = self.pressure(0, &k1, t1);
-                let p_start = if t0 >= settle { self.pressure(0, &k1_prev, t0) } else { 0.0 };
-                let pmax = &mut win.pads[0].max_contact_pressure;
-                *pmax = pmax.max(p_end).max(p_start);
+                let mut pmax = self.pressure(0, &k1, t1);
+                if t0 >= settle {
+                    pmax = pmax.max(self.pressure(0, &k1_prev, t0));
+                }
+                // Pad 1's interior peak of contact pressure, where the linear law's force
+                // along the same Hermite gap is stationary.
+                if during[0] == Regime::Contacting {
+                    let c = self.sys.contacts()[0];
+                    for s in contact_force_stationary(
+                        k1_prev.gap,
+                        m0,
+                        k1.gap,
+                        m1,
+                        c.stiffness,
+                        c.damping / hs,
+                    )
+                    .into_iter()
+                    .flatten()
+                    {
+                        if t0 + s * hs >= settle {
+                            let [a0, a1, a2, a3] =
+                                hermite_coefficients(k1_prev.gap, m0, k1.gap, m1);
+                            let k = PadKinematics {
+                                gap: a0 + s * (a1 + s * (a2 + s * a3)),
+                                gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
+                                disk: 0.0,
+                            };
+                            pmax = pmax.max(self.pressure(0, &k, t0 + s * hs));
+                        }
+                    }
+                }
+                let best = &mut win.pads[0].max_contact_pressure;
+                *best = best.max(pmax);
             }
 
             // Output samples in (t0, t1], by cubic Hermite interpolation of the state;
@@ -423,7 +513,8 @@ impl<'a> Runner<'a> {
                 let hs = t1 - t0;
                 while t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
                     let s = ((t_out - t0) / hs).clamp(0.0, 1.0);
-                    let y = State::from_fn(|r, _| hermite(y_prev[r], hs * f0[r], y1[r], hs * f1[r], s));
+                    let y =
+                        State::from_fn(|r, _| hermite(y_prev[r], hs * f0[r], y1[r], hs * f1[r], s));
                     self.sample(&mut traj, t_out, &y);
                     next_out += 1;
                     t_out = next_out as f64 * dt_out;
@@ -435,7 +526,12 @@ impl<'a> Runner<'a> {
                 let changes = self.sys.settle_regimes(t1, &y1);
                 for (pad, (from, to)) in changes.into_iter().enumerate() {
                     if from != to {
-                        let tr = Transition { t: t1, pad, from, to };
+                        let tr = Transition {
+                            t: t1,
+                            pad,
+                            from,
+                            to,
+                        };
                         if t1 >= settle {
                             win.pads[pad].events.record(from, to);
                         }
@@ -479,7 +575,9 @@ impl<'a> Runner<'a> {
             seed: self.params.surface.seed,
             grid: match self.disk {
                 Disk::Grid(s) => Some((s.nx(), s.ny())),
-                _ if self.params.surface.kind == SurfaceKind::Random => Some(grid_size(self.params)),
+                _ if self.params.surface.kind == SurfaceKind::Random => {
+                    Some(grid_size(self.params))
+                }
                 _ => None,
             },
         };
@@ -500,7 +598,11 @@ mod tests {
         // p(s) = s³ − s: p0 = 0, p1 = 0, p'(0) = −1, p'(1) = 2; stationary at 1/√3.
         let (p0, m0, p1, m1) = (0.0, -1.0, 0.0, 2.0);
         for s in [0.1, 0.5, 0.9] {
-            approx::assert_relative_eq!(hermite(p0, m0, p1, m1, s), s * s * s - s, max_relative = 1e-14);
+            approx::assert_relative_eq!(
+                hermite(p0, m0, p1, m1, s),
+                s * s * s - s,
+                max_relative = 1e-14
+            );
         }
         let roots = hermite_stationary(p0, m0, p1, m1);
         let found: Vec<f64> = roots.iter().flatten().copied().collect();

@@ -34,7 +34,9 @@ pub struct PadContact {
 /// [`SliderError::Geometry`] if the pads are collinear.
 pub fn load_shares(params: &Params) -> Result<[f64; 3], SliderError> {
     let p = &params.slider.pads;
-    let a = Matrix3::new(1.0, 1.0, 1.0, p[0].x, p[1].x, p[2].x, p[0].y, p[1].y, p[2].y);
+    let a = Matrix3::new(
+        1.0, 1.0, 1.0, p[0].x, p[1].x, p[2].x, p[0].y, p[1].y, p[2].y,
+    );
     let b = Vector3::new(params.suspension.load, 0.0, 0.0);
     solve3(a, b).map(|f| [f[0], f[1], f[2]])
 }

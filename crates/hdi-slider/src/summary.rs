@@ -14,7 +14,12 @@ pub fn regime_index(r: Regime) -> usize {
 }
 
 /// The regimes in the order of [`regime_index`].
-pub const REGIMES: [Regime; 4] = [Regime::Flying, Regime::Diving, Regime::Contacting, Regime::Jumping];
+pub const REGIMES: [Regime; 4] = [
+    Regime::Flying,
+    Regime::Diving,
+    Regime::Contacting,
+    Regime::Jumping,
+];
 
 /// A short lowercase name of a regime (`flying`, `diving`, `contacting`, `jumping`).
 #[must_use]

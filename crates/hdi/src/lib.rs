@@ -1,0 +1,99 @@
+//! # hdi: tripad contact recording heads over random disks
+//!
+//! The one crate to depend on. It re-exports the workspace's crates under short names
+//! and offers the few calls a user wants first: take the paper's baseline, change a
+//! field, run, read the summary.
+//!
+//! | module | crate | for |
+//! |---|---|---|
+//! | [`surface`] | `hdi-surface` | disk height fields, random surfaces, C¹ sampling, statistics |
+//! | [`hertz`] | `hdi-hertz` | sphere-on-flat Hertz contact |
+//! | [`forces`] | `hdi-forces` | pad regimes, the meniscus bridge, force laws |
+//! | [`ode`] | `hdi-ode` | Runge–Kutta–Gill with event location |
+//! | [`slider`] | `hdi-slider` | the tripad model and one run |
+//!
+//! ## Quick start
+//!
+//! ```
+//! use hdi::prelude::*;
+//!
+//! // The paper's baseline (model.md §10), on a random disk with λ* = 10 ...
+//! let mut params = hdi::baseline();
+//! params.surface.rms = 1.5e-9;               // σ = 1.5 nm [m]
+//! params.solver.policy = Policy::Adaptive;    // error-controlled steps
+//! params.solver.duration = 50e-6;             // a short run for the doctest [s]
+//! params.solver.settle_time = 25e-6;          // statistics after 25 µs [s]
+//!
+//! let run = hdi::run(&params)?;
+//! let s = &run.summary;
+//! println!(
+//!     "z1max = {:.3} nm, max contact pressure = {:.1} MPa, pad 1 in contact {:.0} % of the time",
+//!     s.z1max * 1e9,
+//!     s.max_contact_pressure * 1e-6,
+//!     100.0 * s.pads[0].regime_fractions[regime_index(Regime::Contacting)],
+//! );
+//! # assert!(s.z1max.is_finite());
+//! # Ok::<(), hdi::Error>(())
+//! ```
+//!
+//! ## Conventions
+//! SI units on plain `f64` everywhere (m, s, kg, N, Pa, J/m², rad); conversions to nm,
+//! mN or mJ/m² happen only in the command line and the plots. Frames, signs and the
+//! equations of motion are those of [`slider`] (model.md §1–3). Randomness is seeded:
+//! `params.surface.seed` gives the same disk, bit for bit, on every machine.
+//!
+//! ## References
+//! H. Matsuoka, S. Fukui, T. Kato, "Influence of the meniscus force for contact
+//! recording head dynamics over a randomly undulating disk surface", IEEE Trans. Magn.
+
+pub use hdi_forces as forces;
+pub use hdi_hertz as hertz;
+pub use hdi_ode as ode;
+pub use hdi_slider as slider;
+pub use hdi_surface as surface;
+
+pub use hdi_slider::{Params, Run, Simulation, Summary, Trajectory};
+
+/// The names most programs need: parameters and their enums, running, results.
+pub mod prelude {
+    pub use hdi_slider::{
+        AcfShape, ContactModel, EventLocator, InterpolationKind, Observer, Params, Policy, Regime,
+        Run, Rupture, Simulation, Start, Summary, SurfaceKind, TiltModel, Trajectory, regime_index,
+        regime_name,
+    };
+}
+
+/// Any error of the hdi crates.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// From the slider model or a run.
+    #[error(transparent)]
+    Slider(#[from] hdi_slider::SliderError),
+    /// From the disk surface.
+    #[error(transparent)]
+    Surface(#[from] hdi_surface::SurfaceError),
+    /// From the Hertz laws.
+    #[error(transparent)]
+    Hertz(#[from] hdi_hertz::HertzError),
+    /// From the pad force laws.
+    #[error(transparent)]
+    Forces(#[from] hdi_forces::ForcesError),
+    /// From the integrator.
+    #[error(transparent)]
+    Ode(#[from] hdi_ode::OdeError),
+}
+
+/// The paper's baseline parameters (model.md §10): [`Params::paper_baseline`].
+#[must_use]
+pub fn baseline() -> Params {
+    Params::paper_baseline()
+}
+
+/// Validates `params`, builds their disk and runs one simulation.
+///
+/// # Errors
+/// [`Error::Slider`] naming a bad parameter, or saying why the run stopped.
+pub fn run(params: &Params) -> Result<Run, Error> {
+    Ok(hdi_slider::simulate(params)?)
+}
