@@ -2,10 +2,10 @@
 //! sweeps, and the log-log regression of the paper's Table I (model.md §10–11,
 //! paper §VI–VII).
 //!
-//! This crate knows nothing of the simulation: a study calls a function
-//! `f(&RunSpec) -> Result<Outcome, String>` for each run, and the glue (in the
-//! facade or the CLI) turns a [`RunSpec`] (a seed and the factors it sets) into
-//! a simulation of `hdi-slider`.
+//! A study calls a function `f(&RunSpec) -> Result<Outcome, String>` for each
+//! run, so any model can stand behind it; [`simulate_run`] is the one for the
+//! slider of `hdi-slider` (a [`RunSpec`]'s factors set on its `Params` by
+//! [`set_factor`], its seed on the surface).
 //!
 //! - [`Factor`]: the paper's eight factors x1…x8 with names, units, the
 //!   baseline and ranges of model.md §10 and the paper's Table I coefficients;
@@ -91,6 +91,7 @@ mod regression;
 mod response;
 mod seed;
 mod shard;
+mod slider;
 mod table;
 
 pub use design::{Design, RunSpec, factorial, grid, latin_hypercube};
@@ -107,4 +108,5 @@ pub use regression::{
 pub use response::Response;
 pub use seed::{run_seed, splitmix64};
 pub use shard::Shard;
+pub use slider::{baseline_of, factor_value, run_params, set_factor, simulate_run};
 pub use table::TableOne;
