@@ -601,10 +601,10 @@ impl Params {
             }
         }
         for (field, n) in [("surface.nx", f.nx), ("surface.ny", f.ny)] {
-            if let Some(n) = n {
-                if n < 4 {
-                    return Err(SliderError::invalid(field, n as f64, "at least 4 nodes"));
-                }
+            if let Some(n) = n
+                && n < 4
+            {
+                return Err(SliderError::invalid(field, n as f64, "at least 4 nodes"));
             }
         }
 
