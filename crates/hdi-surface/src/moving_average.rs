@@ -211,6 +211,27 @@ mod tests {
         assert!((m.target(4, 0) - (-2.3f64).exp()).abs() < 1e-15);
     }
 
+    /// Golden values of the noise stream, bit for bit: ChaCha8 seeded by
+    /// `seed_from_u64(2024)`, N(0, 1) by `rand_distr::StandardNormal`. If a
+    /// dependency update (rand_chacha, rand_core, rand_distr) changes them,
+    /// every seeded surface changes: that must be noticed, said in the
+    /// changelog, and these values updated on purpose, never silently.
+    #[test]
+    fn white_noise_stream_is_pinned() {
+        let got = white_noise(4, 2024);
+        let bits: Vec<u64> = got.iter().map(|v| v.to_bits()).collect();
+        // -0.6944943615633552, 1.3842309356194527, 0.4394312270914235, 1.5123619710948333
+        assert_eq!(
+            bits,
+            [
+                0xbfe6394c3d4578ea,
+                0x3ff625cf56698d70,
+                0x3fdc1fa4274cb95b,
+                0x3ff832a277591000
+            ]
+        );
+    }
+
     #[test]
     fn normalise_gives_zero_mean_and_exact_rms() {
         let mut h: Vec<f64> = (0..1000).map(|k| f64::from(k).sin() + 3.0).collect();
