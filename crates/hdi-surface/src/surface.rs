@@ -221,21 +221,30 @@ impl Surface {
     /// Cell coordinate of x along one axis: index i ∈ [0, n) of the cell
     /// [i, i + 1] and fraction t ∈ [0, 1] within it.
     ///
-    /// `u` = x/Δx is brought into [0, n) as `rem_euclid` would, but with a
-    /// multiply by the precomputed 1/n and a branch-free floor (see
-    /// [`floor_fast`]) instead of a division and `f64::floor`, which is a
-    /// libm call on baseline x86-64. Rounding may give u = n or a hair below
-    /// 0; the wrap of the index and the clamp of t absorb both (the end of the
-    /// last cell is the start of the first, and t moves by a rounding error).
-    /// The clamp also keeps the weights finite for absurdly far coordinates
-    /// (|x| ≥ 2^51 Δx, where no digit of the fraction is left); NaN stays NaN.
-    /// The index is in [0, n) for every input.
+    /// `u` = x/Δx inside the first period [0, n) is used as it is (the
+    /// common case, one predictable branch). Otherwise it is brought into
+    /// [0, n] as `rem_euclid` would, with a multiply by the precomputed 1/n
+    /// instead of a division; rounding may leave it a hair below 0 (then n is
+    /// added) or at n (then the index wraps to 0 with t = 0: the end of the
+    /// last cell is the start of the first). The clamp keeps absurdly far
+    /// coordinates (|x| ≥ 2^51 Δx, where no digit of the fraction is left)
+    /// finite; NaN stays NaN. Floors use [`floor_fast`], not `f64::floor`,
+    /// which is a libm call on baseline x86-64. The index is in [0, n) for
+    /// every input.
     #[inline(always)]
     fn locate(u: f64, n: usize, n_f: f64, inv_n: f64) -> (usize, f64) {
-        let r = u - floor_fast(u * inv_n) * n_f;
-        // r ≥ 0 up to rounding: truncation is the floor (NaN → 0).
-        let f = r as i64;
-        let t = (r - f as f64).clamp(0.0, 1.0);
+        let r = if (0.0..n_f).contains(&u) {
+            u
+        } else {
+            let mut r = u - floor_fast(u * inv_n) * n_f;
+            if r < 0.0 {
+                r += n_f;
+            }
+            r.clamp(0.0, n_f)
+        };
+        let f = floor_fast(r);
+        let t = r - f;
+        // `as` saturates (NaN → 0); f ∈ [0, n] here.
         let i = f as usize;
         let i = if i >= n { i.wrapping_sub(n) } else { i };
         (i.min(n - 1), t)
@@ -257,7 +266,7 @@ impl Surface {
             row4(block, 2 * self.stride),
             row4(block, 3 * self.stride),
         );
-        // Along X within each of the four rows: the value and d/dt.
+        // Along X within each of the four rows: the value and d/dt_x.
         let v = [
             dot4(&wx, &r0),
             dot4(&wx, &r1),
