@@ -1,0 +1,183 @@
+//! The command line: its arguments (clap derive) and the one place that dispatches a
+//! subcommand to its work. A new subcommand is a variant of [`Command`] and an arm of
+//! [`run`].
+
+use std::io::Write as _;
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+use hdi_slider::Params;
+
+use crate::config;
+use crate::error::CliError;
+use crate::keys::params_toml;
+
+const ABOUT: &str = "Simulate a tripad contact recording head over a randomly undulating disk";
+
+const LONG_ABOUT: &str = "\
+Simulate a tripad contact recording head (a hard-disk slider running in contact on three
+spherical pads) over a randomly undulating disk, with the lubricant's meniscus force
+(Matsuoka, Fukui & Kato, IEEE Trans. Magn.).
+
+Every command starts from the baseline parameters. `hdi params` prints them all, commented,
+as a TOML config file; edit a copy and pass it with --config, or change single keys with
+--set KEY=VALUE (SI units: m, s, kg, N, Pa, J/m², rad).";
+
+const EXAMPLES: &str = "\
+Examples:
+  hdi params > run.toml                       # the baseline, every key commented
+  hdi simulate --out out/                     # the baseline run (0.8 ms simulated)
+  hdi simulate --config run.toml --set surface.rms=1.5e-9 --out out-rms15/
+  hdi simulate --set surface.lambda_star=4 --set solver.policy=adaptive --out out-l4/
+  hdi surface --set surface.lambda_star=80 --out disk80/";
+
+/// The `hdi` command.
+#[derive(Debug, Parser)]
+#[command(name = "hdi", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print every parameter of the baseline (or of a config) as commented TOML.
+    #[command(
+        long_about = "Print every parameter as a TOML config file, each key commented with its \
+symbol, unit, valid range and source. With --config or --set, print those parameters instead \
+of the baseline. The output reads back as a config: `hdi params > run.toml`.",
+        after_help = "Example:\n  hdi params > run.toml\n  hdi params --set surface.lambda_star=4"
+    )]
+    Params(ParamsArgs),
+    /// Run one simulation and write summary.json, trajectory.csv and trajectory.svg.
+    #[command(
+        long_about = "Run one simulation of the slider over its disk and write into --out:
+  summary.json    z1max [m] (max bouncing height of pad 1 after the settling time),
+                  max_contact_pressure [Pa], per-pad regime fractions and event counts,
+                  steps, rhs_calls, wall_time [s], seed, version and every parameter;
+  trajectory.csv  one row per output sample (solver.output_interval), SI units in the
+                  column names: t_s, z_m, pitch_rad, roll_rad, then per pad i = 1..3
+                  gap{i}_m, disk{i}_m, regime{i}, fz{i}_N, pc{i}_Pa;
+  trajectory.svg  pad 1's bouncing height g1 against time (the paper's Fig. 7) with
+                  the disk under it and its regimes, in µs and nm.
+The baseline run simulates 0.8 ms with the paper's fixed steps (1e-9 s flying, down to
+2e-12 s while a bridge is stretched); --set solver.policy=adaptive is much faster.",
+        after_help = "Examples:\n  hdi simulate --out out/\n  hdi simulate --set surface.lambda_star=4 --set solver.policy=adaptive --out out-l4/\n  hdi simulate --config run.toml --set solver.duration=2e-4 --set solver.settle_time=1e-4 --out short/"
+    )]
+    Simulate(SimulateArgs),
+    /// Generate the disk of a configuration and write surface.npy, surface_stats.json, surface.svg.
+    #[command(
+        long_about = "Build the disk surface of a configuration (the grid a run would use) and \
+write into --out: surface.npy (heights [m], float64, shape (n_y, n_x), row j at Y = j dy; \
+readable by numpy.load and by surface.kind = \"file\"), surface_stats.json (target and \
+measured rms, skewness, kurtosis, correlation length, ACF at a few lags) and surface.svg \
+(a height map of a window and the ACF against its target). Sinusoidal and flat disks are \
+analytic in a run; here they are sampled at the grid's nodes.",
+        after_help = "Examples:\n  hdi surface --out disk/\n  hdi surface --set surface.lambda_star=4 --set surface.seed=7 --out disk4/"
+    )]
+    Surface(SurfaceArgs),
+}
+
+/// Where the parameters come from: a config file and `--set` overrides.
+#[derive(Debug, Clone, Args)]
+pub struct ParamArgs {
+    /// A TOML config file (SI units); keys it leaves out keep their baseline values.
+    #[arg(short, long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Set one parameter by its dotted key, in SI units, after the config file; repeat
+    /// for more. E.g. --set surface.rms=1.5e-9, --set solver.policy=adaptive,
+    /// --set slider.pads[0].x=-5e-4. `hdi params` lists every key.
+    #[arg(short, long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ParamArgs {
+    /// The parameters these arguments give.
+    ///
+    /// # Errors
+    /// As [`config::load`].
+    pub fn load(&self) -> Result<Params, CliError> {
+        config::load(self.config.as_deref(), &self.set)
+    }
+}
+
+/// Arguments of `hdi params`.
+#[derive(Debug, Clone, Args)]
+pub struct ParamsArgs {
+    /// The parameters.
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// Arguments of `hdi simulate`.
+#[derive(Debug, Clone, Args)]
+pub struct SimulateArgs {
+    /// The parameters.
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Output directory (created if missing; files in it are replaced whole).
+    #[arg(short, long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// Arguments of `hdi surface`.
+#[derive(Debug, Clone, Args)]
+pub struct SurfaceArgs {
+    /// The parameters.
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Output directory (created if missing; files in it are replaced whole).
+    #[arg(short, long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// Runs a parsed command line.
+///
+/// # Errors
+/// The [`CliError`] of the command; its [`CliError::exit_code`] is the process's.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Params(a) => {
+            let p = a.params.load()?;
+            let mut stdout = std::io::stdout().lock();
+            // A closed pipe (`hdi params | head`) is not an error of ours.
+            let _ = stdout.write_all(params_toml(&p).as_bytes());
+            Ok(())
+        }
+        Command::Simulate(a) => {
+            let p = a.params.load()?;
+            let (_, s) = crate::simulate::simulate(&p, &a.out, a.quiet)?;
+            if !a.quiet {
+                eprintln!(
+                    "z1max = {:.4} nm, max contact pressure = {:.4} GPa, {} steps, {:.1} s; wrote {}",
+                    s.z1max * 1e9,
+                    s.max_contact_pressure * 1e-9,
+                    s.steps,
+                    s.wall_time,
+                    a.out.display()
+                );
+            }
+            Ok(())
+        }
+        Command::Surface(a) => {
+            let p = a.params.load()?;
+            let s = crate::surface::surface(&p, &a.out)?;
+            if let Some(note) = &s.note {
+                eprintln!("note: {note}");
+            }
+            eprintln!(
+                "{} x {} grid, rms {:.4} nm; wrote {}",
+                s.grid.nx,
+                s.grid.ny,
+                s.measured.rms * 1e9,
+                a.out.display()
+            );
+            Ok(())
+        }
+    }
+}

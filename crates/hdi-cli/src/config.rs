@@ -1,0 +1,491 @@
+//! Parameters from a config file and `--set` overrides, on top of the baseline.
+//!
+//! The baseline ([`Params::paper_baseline`]) is serialised to a TOML table; the config
+//! file's keys are laid over it, then each `--set KEY=VALUE` in order; the result is
+//! deserialised into [`Params`] and validated. Every key is checked against
+//! [`crate::keys::KEYS`] first, so that an unknown key is named with the line it is on.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use hdi_slider::{Params, SliderError, SurfaceKind};
+
+use crate::error::{CliError, Origin};
+use crate::keys::{self, SECTIONS};
+
+/// One step into a TOML document: a table key or an array index.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Step {
+    Key(String),
+    Index(usize),
+}
+
+/// One value given by the user: its path, the value, where it came from.
+#[derive(Debug, Clone)]
+struct Given {
+    path: Vec<Step>,
+    dotted: String,
+    value: toml::Value,
+    origin: Origin,
+}
+
+/// The parameters of a run: the baseline, overlaid with the config file at `config`
+/// (if any), then with each `--set KEY=VALUE` of `sets` in order, validated.
+///
+/// # Errors
+/// [`CliError::ReadConfig`], [`CliError::Syntax`], [`CliError::SetSyntax`],
+/// [`CliError::UnknownKey`], [`CliError::BadValue`] or [`CliError::Invalid`], each
+/// naming the key and where it was given.
+pub fn load(config: Option<&Path>, sets: &[String]) -> Result<Params, CliError> {
+    let mut given = Vec::new();
+    if let Some(path) = config {
+        let text = std::fs::read_to_string(path).map_err(|source| CliError::ReadConfig {
+            path: path.to_owned(),
+            source,
+        })?;
+        given.extend(file_values(path, &text)?);
+    }
+    for arg in sets {
+        given.push(set_value(arg)?);
+    }
+    let params = merge(&given)?;
+    params.validate().map_err(|e| invalid(e, &given))?;
+    if params.surface.kind == SurfaceKind::File {
+        // A height file that cannot be read is bad input: say so before any run.
+        if let Some(p) = &params.surface.path
+            && let Err(source) = std::fs::metadata(p)
+        {
+            return Err(CliError::BadValue {
+                key: "surface.path".to_owned(),
+                origin: origin_of("surface.path", &given),
+                message: format!("cannot read {}: {source}", p.display()),
+            });
+        }
+    }
+    Ok(params)
+}
+
+/// The baseline as a TOML table.
+fn baseline_table() -> toml::Table {
+    toml::Table::try_from(Params::paper_baseline()).expect("Params serialises to a TOML table")
+}
+
+/// Lays `given` over the baseline and deserialises; a failure is pinned on the first
+/// value that fails alone over the baseline.
+fn merge(given: &[Given]) -> Result<Params, CliError> {
+    let mut table = baseline_table();
+    for g in given {
+        put(&mut table, g)?;
+    }
+    match toml::Value::Table(table).try_into::<Params>() {
+        Ok(p) => Ok(p),
+        Err(all) => {
+            for g in given {
+                let mut alone = baseline_table();
+                put(&mut alone, g)?;
+                if let Err(e) = toml::Value::Table(alone).try_into::<Params>() {
+                    return Err(CliError::BadValue {
+                        key: g.dotted.clone(),
+                        origin: Some(g.origin.clone()),
+                        message: one_line(e.message()),
+                    });
+                }
+            }
+            Err(CliError::BadValue {
+                key: "(config)".to_owned(),
+                origin: None,
+                message: one_line(all.message()),
+            })
+        }
+    }
+}
+
+/// Puts one value at its path into `table`, creating the key if it is absent (an
+/// optional key the baseline leaves out); below a key (`slider.pads[0].x`) only what
+/// the baseline has may be set.
+fn put(table: &mut toml::Table, g: &Given) -> Result<(), CliError> {
+    let mut root = toml::Value::Table(std::mem::take(table));
+    let result = put_at(&mut root, &g.path, 0, g.value.clone());
+    if let toml::Value::Table(t) = root {
+        *table = t;
+    }
+    result.map_err(|valid| CliError::UnknownKey {
+        key: g.dotted.clone(),
+        origin: Some(g.origin.clone()),
+        valid,
+    })
+}
+
+/// [`put`] one level down: `path[0]` into `here`, at depth `depth` (0: the section).
+/// The error is what would have been valid.
+fn put_at(
+    here: &mut toml::Value,
+    path: &[Step],
+    depth: usize,
+    new: toml::Value,
+) -> Result<(), String> {
+    let Some((step, rest)) = path.split_first() else {
+        *here = new;
+        return Ok(());
+    };
+    match (here, step) {
+        (toml::Value::Table(t), Step::Key(k)) => {
+            if rest.is_empty() && (depth < 2 || t.contains_key(k)) {
+                t.insert(k.clone(), new);
+                return Ok(());
+            }
+            let names = t.keys().cloned().collect::<Vec<_>>().join(", ");
+            match t.get_mut(k) {
+                Some(v) => put_at(v, rest, depth + 1, new),
+                None => Err(format!("one of {names}")),
+            }
+        }
+        (toml::Value::Array(a), Step::Index(i)) => {
+            let n = a.len();
+            match a.get_mut(*i) {
+                Some(v) => put_at(v, rest, depth + 1, new),
+                None => Err(format!("an index 0 to {}", n.saturating_sub(1))),
+            }
+        }
+        (toml::Value::Array(a), Step::Key(_)) => {
+            Err(format!("an index [0] to [{}]", a.len().saturating_sub(1)))
+        }
+        (toml::Value::Table(_), Step::Index(_)) => Err("a key, not an index".to_owned()),
+        _ => Err("no key below a single value".to_owned()),
+    }
+}
+
+/// Checks that `path` starts with a section and a key of [`keys::KEYS`].
+fn check_known(path: &[Step], dotted: &str, origin: &Origin) -> Result<(), CliError> {
+    let unknown = |valid: String| CliError::UnknownKey {
+        key: dotted.to_owned(),
+        origin: Some(origin.clone()),
+        valid,
+    };
+    let section = match path.first() {
+        Some(Step::Key(s)) if SECTIONS.contains(&s.as_str()) => s,
+        _ => {
+            return Err(unknown(format!(
+                "a key in one of the sections {} (e.g. surface.rms)",
+                SECTIONS.join(", ")
+            )));
+        }
+    };
+    match path.get(1) {
+        Some(Step::Key(name)) if keys::find(section, name).is_some() => Ok(()),
+        _ => Err(unknown(format!(
+            "a key of [{section}]: {}",
+            keys::names_in(section)
+        ))),
+    }
+}
+
+/// Parses a dotted key with optional indices: `slider.pads[0].x`.
+fn parse_path(key: &str) -> Option<Vec<Step>> {
+    let mut path = Vec::new();
+    for part in key.split('.') {
+        let (name, mut rest) = match part.find('[') {
+            Some(i) => (&part[..i], &part[i..]),
+            None => (part, ""),
+        };
+        if name.is_empty() {
+            return None;
+        }
+        path.push(Step::Key(name.to_owned()));
+        while !rest.is_empty() {
+            let close = rest.find(']')?;
+            let index = rest.get(1..close)?.trim().parse().ok()?;
+            path.push(Step::Index(index));
+            rest = &rest[close + 1..];
+            if !rest.is_empty() && !rest.starts_with('[') {
+                return None;
+            }
+        }
+    }
+    Some(path)
+}
+
+/// One `--set KEY=VALUE`: the value is read as a TOML value (`1e-9`, `true`,
+/// `"random"`), or taken as a bare string when it is not one (`random`, `adaptive`).
+fn set_value(arg: &str) -> Result<Given, CliError> {
+    let bad = || CliError::SetSyntax {
+        arg: arg.to_owned(),
+    };
+    let (key, raw) = arg.split_once('=').ok_or_else(bad)?;
+    let key = key.trim();
+    let raw = raw.trim();
+    if key.is_empty() || raw.is_empty() {
+        return Err(bad());
+    }
+    let origin = Origin::Set(arg.to_owned());
+    let path = parse_path(key).ok_or_else(|| CliError::UnknownKey {
+        key: key.to_owned(),
+        origin: Some(origin.clone()),
+        valid: "a dotted key such as surface.rms or slider.pads[0].x".to_owned(),
+    })?;
+    if path.len() < 2 {
+        return Err(CliError::UnknownKey {
+            key: key.to_owned(),
+            origin: Some(origin),
+            valid: format!("section.key, a section one of {}", SECTIONS.join(", ")),
+        });
+    }
+    check_known(&path, key, &origin)?;
+    let value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_owned()));
+    Ok(Given {
+        path,
+        dotted: key.to_owned(),
+        value,
+        origin,
+    })
+}
+
+/// 1-based line of byte `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// The values of a config file: one per key of a section (an array such as
+/// `slider.pads` is one value), with their lines.
+fn file_values(path: &Path, text: &str) -> Result<Vec<Given>, CliError> {
+    let syntax = |e: toml::de::Error| CliError::Syntax {
+        path: path.to_owned(),
+        line: e.span().map_or(1, |s| line_of(text, s.start)),
+        message: one_line(e.message()),
+    };
+    let table: toml::Table = toml::from_str(text).map_err(syntax)?;
+    let lines = key_lines(text).map_err(syntax)?;
+    let origin = |dotted: &str| Origin::File {
+        path: path.to_owned(),
+        line: lines.get(dotted).copied().unwrap_or(1),
+    };
+    let mut out = Vec::new();
+    for (section, v) in &table {
+        let Some(inner) = v.as_table() else {
+            let path_ = vec![Step::Key(section.clone())];
+            check_known(&path_, section, &origin(section))?;
+            return Err(CliError::BadValue {
+                key: section.clone(),
+                origin: Some(origin(section)),
+                message: format!("expected a table [{section}] of keys"),
+            });
+        };
+        for (name, value) in inner {
+            let dotted = format!("{section}.{name}");
+            let steps = vec![Step::Key(section.clone()), Step::Key(name.clone())];
+            check_known(&steps, &dotted, &origin(&dotted))?;
+            out.push(Given {
+                path: steps,
+                origin: origin(&dotted),
+                dotted,
+                value: value.clone(),
+            });
+        }
+    }
+    // In file order, so that the first bad key reported is the first in the file.
+    out.sort_by_key(|g| match &g.origin {
+        Origin::File { line, .. } => *line,
+        Origin::Set(_) => usize::MAX,
+    });
+    Ok(out)
+}
+
+/// The line of every `section` and `section.key` of a TOML document.
+fn key_lines(text: &str) -> Result<BTreeMap<String, usize>, toml::de::Error> {
+    let doc = toml::de::DeTable::parse(text)?;
+    let mut lines = BTreeMap::new();
+    for (section, value) in doc.get_ref() {
+        let s: &str = section.get_ref();
+        lines.insert(s.to_owned(), line_of(text, section.span().start));
+        if let Some(inner) = value.get_ref().as_table() {
+            for (name, _) in inner {
+                let n: &str = name.get_ref();
+                lines.insert(format!("{s}.{n}"), line_of(text, name.span().start));
+            }
+        }
+    }
+    Ok(lines)
+}
+
+/// Where the user gave `field` (the last such value wins, as in the merge), matching
+/// `slider.pads[0].x` to `slider.pads` too.
+fn origin_of(field: &str, given: &[Given]) -> Option<Origin> {
+    given
+        .iter()
+        .rev()
+        .find(|g| {
+            field == g.dotted
+                || field.starts_with(&g.dotted) && field[g.dotted.len()..].starts_with(['.', '['])
+                || g.dotted.starts_with(field) && g.dotted[field.len()..].starts_with(['.', '['])
+        })
+        .map(|g| g.origin.clone())
+}
+
+/// A validation error, with where its field was given.
+fn invalid(e: SliderError, given: &[Given]) -> CliError {
+    let origin = match &e {
+        SliderError::InvalidParameter { field, .. } | SliderError::MissingField { field, .. } => {
+            origin_of(field, given)
+        }
+        SliderError::Geometry { .. } => origin_of("slider.pads", given),
+        _ => None,
+    };
+    CliError::Invalid { origin, source: e }
+}
+
+/// A message on one line.
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sets(args: &[&str]) -> Vec<String> {
+        args.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    #[test]
+    fn no_input_is_the_baseline() {
+        assert_eq!(load(None, &[]).unwrap(), Params::paper_baseline());
+    }
+
+    #[test]
+    fn sets_take_toml_values_and_bare_words() {
+        let p = load(
+            None,
+            &sets(&[
+                "surface.rms=1.5e-9",
+                "solver.policy=adaptive",
+                "surface.kind=\"sinusoidal\"",
+                "solver.land_on_cells=false",
+                "surface.seed=7",
+                "suspension.stiffness=25",
+                "slider.pads[1].y=0.45e-3",
+                "slider.inertia_pitch=1e-12",
+            ]),
+        )
+        .unwrap();
+        assert_eq!(p.surface.rms.to_bits(), 1.5e-9f64.to_bits());
+        assert_eq!(p.solver.policy, hdi_slider::Policy::Adaptive);
+        assert_eq!(p.surface.kind, SurfaceKind::Sinusoidal);
+        assert!(!p.solver.land_on_cells);
+        assert_eq!(p.surface.seed, 7);
+        // An integer is taken for a float key.
+        assert_eq!(p.suspension.stiffness.to_bits(), 25f64.to_bits());
+        assert_eq!(p.slider.pads[1].y.to_bits(), 0.45e-3f64.to_bits());
+        assert_eq!(p.slider.inertia_pitch, Some(1e-12));
+    }
+
+    #[test]
+    fn later_sets_win() {
+        let p = load(None, &sets(&["disk.velocity=5", "disk.velocity=20"])).unwrap();
+        assert_eq!(p.disk.velocity.to_bits(), 20f64.to_bits());
+    }
+
+    #[test]
+    fn paths_parse() {
+        assert_eq!(
+            parse_path("slider.pads[2].x"),
+            Some(vec![
+                Step::Key("slider".into()),
+                Step::Key("pads".into()),
+                Step::Index(2),
+                Step::Key("x".into()),
+            ])
+        );
+        assert_eq!(parse_path("a..b"), None);
+        assert_eq!(parse_path("a[x]"), None);
+        assert_eq!(parse_path("a[1]b"), None);
+    }
+
+    #[test]
+    fn bad_keys_and_values_are_named() {
+        let e = load(None, &sets(&["slider.mas=1"])).unwrap_err();
+        assert!(matches!(e, CliError::UnknownKey { .. }));
+        assert!(
+            e.to_string().contains("slider.mas") && e.to_string().contains("mass"),
+            "{e}"
+        );
+
+        let e = load(None, &sets(&["slider.pads[5].x=0"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("slider.pads[5].x") && e.contains("0 to 2"),
+            "{e}"
+        );
+
+        let e = load(None, &sets(&["slider.pads[0].z=0"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("slider.pads[0].z") && e.contains("x, y"), "{e}");
+
+        let e = load(None, &sets(&["solver.policy=fast"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("solver.policy") && e.contains("adaptive"), "{e}");
+
+        let e = load(None, &sets(&["slider.mass=heavy"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("slider.mass"), "{e}");
+
+        let e = load(None, &sets(&["slider.mass=-1"])).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let e = e.to_string();
+        assert!(
+            e.contains("slider.mass") && e.contains("> 0") && e.contains("--set"),
+            "{e}"
+        );
+
+        let e = load(None, &sets(&["nonsense"])).unwrap_err();
+        assert!(matches!(e, CliError::SetSyntax { .. }));
+    }
+
+    #[test]
+    fn file_keys_carry_their_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.toml");
+        std::fs::write(
+            &path,
+            "[slider]\nmass = 2e-6\n\n[solver]\nduration = 1e-4\nsettle = 0\n",
+        )
+        .unwrap();
+        let e = load(Some(&path), &[]).unwrap_err().to_string();
+        assert!(
+            e.contains("run.toml:6") && e.contains("solver.settle") && e.contains("settle_time"),
+            "{e}"
+        );
+
+        std::fs::write(&path, "[slider]\nmass = 2e-6\n[surface]\nrms = -1e-9\n").unwrap();
+        let e = load(Some(&path), &[]).unwrap_err().to_string();
+        assert!(e.contains("run.toml:4") && e.contains("surface.rms"), "{e}");
+
+        std::fs::write(&path, "slider.mass = \"x\"\n").unwrap();
+        let e = load(Some(&path), &[]).unwrap_err().to_string();
+        assert!(e.contains("run.toml:1") && e.contains("slider.mass"), "{e}");
+
+        std::fs::write(
+            &path,
+            "[slider]\nmass = 2e-6\n[solver]\nduration = 1e-4\nsettle_time = 1e-5\n",
+        )
+        .unwrap();
+        let p = load(Some(&path), &sets(&["slider.mass=3e-6"])).unwrap();
+        assert_eq!(p.slider.mass.to_bits(), 3e-6f64.to_bits());
+        assert_eq!(p.solver.duration.to_bits(), 1e-4f64.to_bits());
+
+        std::fs::write(&path, "[slider\nmass = 1\n").unwrap();
+        let e = load(Some(&path), &[]).unwrap_err();
+        assert!(matches!(e, CliError::Syntax { line: 1, .. }), "{e}");
+        assert!(!e.to_string().contains('\n'));
+    }
+}
