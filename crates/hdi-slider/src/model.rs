@@ -1,5 +1,7 @@
 //! The equations of motion of the tripad (model.md §1–3) as an [`hdi_ode::System`].
 
+use std::cell::Cell;
+
 use nalgebra::SVector;
 
 use hdi_forces::{
@@ -34,12 +36,28 @@ pub struct PadKinematics {
     pub disk: f64,
 }
 
+/// The kinematics of the three pads at the last point [`Tripad::kinematics`] evaluated,
+/// keyed by the bits of t and y (`None`: nothing evaluated yet).
+#[derive(Debug, Clone, Copy, Default)]
+struct KinematicsCache {
+    key: Option<(u64, [u64; 6])>,
+    pads: [PadKinematics; 3],
+}
+
 /// The tripad over its disk, with the discrete state (bridges, regimes) of each pad.
 ///
 /// The regime of each pad is held fixed between events: within one integrator step
 /// every pad keeps its regime (model.md §8), and the right-hand side evaluates that
 /// regime's law even at a Runge–Kutta stage whose gap strays across a boundary, so it
 /// stays smooth over the step.
+///
+/// The right-hand side and the event functions sample the disk under the three pads
+/// through [`Tripad::kinematics`], which keeps the last point it evaluated (in a
+/// [`Cell`]): the stepper evaluates the events at a step's end and the next step's
+/// first stage at the same (t, y), and the pair then costs one set of three samples,
+/// not two. The kinematics do not depend on the regimes or bridges, so a regime switch
+/// leaves the cache valid. A `Tripad` is therefore `Send` but not `Sync`: one run, one
+/// thread.
 #[derive(Debug, Clone)]
 pub struct Tripad<'d> {
     disk: &'d Disk,
@@ -57,6 +75,8 @@ pub struct Tripad<'d> {
     contacts: [PadContact; 3],
     /// Bridge state and regime of each pad; the regime is fixed between events.
     pub states: [PadState; 3],
+    /// The three pads' kinematics at the last point evaluated.
+    last: Cell<KinematicsCache>,
 }
 
 impl<'d> Tripad<'d> {
@@ -130,6 +150,7 @@ impl<'d> Tripad<'d> {
                 left_film_at: 0.0,
                 regime: Regime::Flying,
             }; 3],
+            last: Cell::new(KinematicsCache::default()),
         })
     }
 
@@ -188,6 +209,28 @@ impl<'d> Tripad<'d> {
         }
     }
 
+    /// Height, rate and disk under the three pads at time t [s] and state y, the values
+    /// of [`Tripad::pad`] for pads 0, 1, 2.
+    ///
+    /// The last point evaluated is cached, keyed by the bit patterns of t and y: asked
+    /// again at the same point (the events at a step's end, then the next step's first
+    /// stage), it returns the stored values, bit for bit what it would compute.
+    #[inline]
+    #[must_use]
+    pub fn kinematics(&self, t: f64, y: &State) -> [PadKinematics; 3] {
+        let key = (t.to_bits(), std::array::from_fn(|r| y[r].to_bits()));
+        let last = self.last.get();
+        if last.key == Some(key) {
+            return last.pads;
+        }
+        let pads = [self.pad(0, t, y), self.pad(1, t, y), self.pad(2, t, y)];
+        self.last.set(KinematicsCache {
+            key: Some(key),
+            pads,
+        });
+        pads
+    }
+
     /// Force on pad `i` in its current regime.
     #[inline]
     #[must_use]
@@ -198,9 +241,9 @@ impl<'d> Tripad<'d> {
     /// Starts every pad at (t, y) as model.md §9 says: a bridge iff g ≤ h, the regime
     /// from the gap.
     pub fn start(&mut self, t: f64, y: &State) {
+        let k = self.kinematics(t, y);
         for i in 0..3 {
-            let g = self.pad(i, t, y).gap;
-            self.states[i] = self.laws[i].initial_state(g);
+            self.states[i] = self.laws[i].initial_state(k[i].gap);
         }
     }
 
@@ -209,10 +252,10 @@ impl<'d> Tripad<'d> {
     /// and after.
     pub fn settle_regimes(&mut self, t: f64, y: &State) -> [(Regime, Regime); 3] {
         let mut out = [(Regime::Flying, Regime::Flying); 3];
+        let k = self.kinematics(t, y);
         for (i, o) in out.iter_mut().enumerate() {
-            let k = self.pad(i, t, y);
             let before = self.states[i].regime;
-            self.laws[i].update(k.gap, &mut self.states[i], t);
+            self.laws[i].update(k[i].gap, &mut self.states[i], t);
             *o = (before, self.states[i].regime);
         }
         out
@@ -226,9 +269,9 @@ impl System<6> for Tripad<'_> {
         let mut fz = -self.load - cs * y[3] - ks * y[0];
         let mut mt = -ct * y[4] - kt * y[1];
         let mut mp = -cp * y[5] - kp * y[2];
+        let k = self.kinematics(t, y);
         for i in 0..3 {
-            let k = self.pad(i, t, y);
-            let f = self.pad_force(i, &k, t);
+            let f = self.pad_force(i, &k[i], t);
             let (x, yy) = self.pads[i];
             // Virtual work, model.md §3: ∂p/∂θ = (e, 0, x_i), ∂p/∂φ = (0, e, y_i).
             fz += f.z;
@@ -251,9 +294,9 @@ impl System<6> for Tripad<'_> {
 
     #[inline]
     fn events(&self, t: f64, y: &State, g: &mut [f64]) {
+        let k = self.kinematics(t, y);
         for i in 0..3 {
-            let k = self.pad(i, t, y);
-            let s = self.laws[i].switching(k.gap, &self.states[i]);
+            let s = self.laws[i].switching(k[i].gap, &self.states[i]);
             g[EVENTS_PER_PAD * i..EVENTS_PER_PAD * (i + 1)].copy_from_slice(&s);
         }
     }

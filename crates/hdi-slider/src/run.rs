@@ -413,16 +413,28 @@ impl<'a> Runner<'a> {
         for c in [&mut traj.t, &mut traj.z, &mut traj.pitch, &mut traj.roll] {
             c.reserve(n_out);
         }
+        for i in 0..3 {
+            for c in [
+                &mut traj.gap[i],
+                &mut traj.disk[i],
+                &mut traj.force_z[i],
+                &mut traj.pressure[i],
+            ] {
+                c.reserve(n_out);
+            }
+            traj.regime[i].reserve(n_out);
+        }
         let mut transitions = Vec::new();
         self.sample(&mut traj, 0.0, &y0);
         let mut next_out = 1usize;
 
         let mut t0 = 0.0;
         let mut y_prev = y0;
-        let mut k1_prev = self.sys.pad(0, 0.0, &y0);
+        let k0 = self.sys.kinematics(0.0, &y0);
+        let mut k1_prev = k0[0];
         if settle == 0.0 {
-            for i in 0..3 {
-                win.gap(i, self.sys.pad(i, 0.0, &y0).gap);
+            for (i, k) in k0.iter().enumerate() {
+                win.gap(i, k.gap);
             }
         }
         let adaptive = matches!(v.policy, Policy::Adaptive);
@@ -446,7 +458,8 @@ impl<'a> Runner<'a> {
             let outcome = stepper.step(&self.sys, h).map_err(|e| self.map_ode(e))?;
             let t1 = stepper.t();
             let y1 = *stepper.y();
-            let k1 = self.sys.pad(0, t1, &y1);
+            // The stepper has just evaluated the events at (t1, y1): pad 1 is cached.
+            let k1 = self.sys.kinematics(t1, &y1)[0];
 
             // Statistics over the part of [t0, t1] inside the window.
             let lo = t0.max(settle);
@@ -461,11 +474,9 @@ impl<'a> Runner<'a> {
                 // Pad 1's interior maximum from the cubic Hermite of its gap.
                 let hs = t1 - t0;
                 let (m0, m1) = (hs * k1_prev.gap_rate, hs * k1.gap_rate);
-                let mut candidates = hermite_stationary(k1_prev.gap, m0, k1.gap, m1).to_vec();
-                if t0 < settle {
-                    candidates.push(Some((settle - t0) / hs));
-                }
-                for s in candidates.into_iter().flatten() {
+                let [c0, c1] = hermite_stationary(k1_prev.gap, m0, k1.gap, m1);
+                let c2 = (t0 < settle).then(|| (settle - t0) / hs);
+                for s in [c0, c1, c2].into_iter().flatten() {
                     if t0 + s * hs >= settle {
                         win.gap(0, hermite(k1_prev.gap, m0, k1.gap, m1, s));
                     }
