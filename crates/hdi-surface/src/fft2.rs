@@ -1,13 +1,17 @@
-//! Two-dimensional real FFT on the periodic grid, planned once per shape:
-//! `realfft` along X (rows), `rustfft` along Y (columns).
+//! Two-dimensional FFT of a real field on the periodic grid, planned once per
+//! shape, with `rustfft`'s scalar planner along both axes.
+//!
+//! The scalar planner is chosen on purpose: rustfft's default planner picks
+//! AVX, SSE or scalar kernels by the CPU it runs on, and they round
+//! differently in the last bits; the scalar kernels give the same surface, bit
+//! for bit, on every x86-64 machine, whatever its vector units.
 
 use std::sync::Arc;
 
-use realfft::num_complex::Complex;
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use rustfft::{Fft, FftPlanner};
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlannerScalar};
 
-/// A planned 2-D real transform of an `ny` × `nx` row-major grid.
+/// A planned 2-D transform of an `ny` × `nx` row-major real grid.
 ///
 /// The half spectrum has `nh = nx/2 + 1` columns kx ∈ [0, nx/2] and all rows
 /// ky ∈ [0, ny), stored column-major ("kx-major"): bin (kx, ky) at
@@ -17,40 +21,37 @@ pub(crate) struct Fft2 {
     nx: usize,
     ny: usize,
     nh: usize,
-    r2c: Arc<dyn RealToComplex<f64>>,
-    c2r: Arc<dyn ComplexToReal<f64>>,
+    forward_x: Arc<dyn Fft<f64>>,
+    inverse_x: Arc<dyn Fft<f64>>,
     forward_y: Arc<dyn Fft<f64>>,
     inverse_y: Arc<dyn Fft<f64>>,
     row: Vec<Complex<f64>>,
-    real_scratch: Vec<Complex<f64>>,
-    complex_scratch: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
 }
 
 impl Fft2 {
     /// Plans the transforms of an `ny` × `nx` grid (both ≥ 1).
     pub(crate) fn new(nx: usize, ny: usize) -> Fft2 {
-        let mut real = RealFftPlanner::<f64>::new();
-        let r2c = real.plan_fft_forward(nx);
-        let c2r = real.plan_fft_inverse(nx);
-        let mut complex = FftPlanner::<f64>::new();
-        let forward_y = complex.plan_fft_forward(ny);
-        let inverse_y = complex.plan_fft_inverse(ny);
-        let real_len = r2c.get_scratch_len().max(c2r.get_scratch_len());
-        let complex_len = forward_y
-            .get_inplace_scratch_len()
-            .max(inverse_y.get_inplace_scratch_len());
-        let nh = nx / 2 + 1;
+        let mut planner = FftPlannerScalar::<f64>::new();
+        let forward_x = planner.plan_fft_forward(nx);
+        let inverse_x = planner.plan_fft_inverse(nx);
+        let forward_y = planner.plan_fft_forward(ny);
+        let inverse_y = planner.plan_fft_inverse(ny);
+        let scratch_len = [&forward_x, &inverse_x, &forward_y, &inverse_y]
+            .iter()
+            .map(|f| f.get_inplace_scratch_len())
+            .max()
+            .unwrap_or(0);
         Fft2 {
             nx,
             ny,
-            nh,
-            r2c,
-            c2r,
+            nh: nx / 2 + 1,
+            forward_x,
+            inverse_x,
             forward_y,
             inverse_y,
-            row: vec![Complex::default(); nh],
-            real_scratch: vec![Complex::default(); real_len],
-            complex_scratch: vec![Complex::default(); complex_len],
+            row: vec![Complex::default(); nx],
+            scratch: vec![Complex::default(); scratch_len],
         }
     }
 
@@ -65,47 +66,53 @@ impl Fft2 {
     }
 
     /// Unnormalised forward transform X(k) = Σ_n x_n e^{−2πi k·n/N} of the
-    /// row-major grid `field` (overwritten: used as scratch) into the
-    /// kx-major half spectrum `spectrum`.
+    /// row-major grid `field` into the kx-major half spectrum `spectrum`.
     pub(crate) fn forward(&mut self, field: &mut [f64], spectrum: &mut [Complex<f64>]) {
         debug_assert_eq!(field.len(), self.nx * self.ny);
         debug_assert_eq!(spectrum.len(), self.nh * self.ny);
-        for (j, row) in field.chunks_exact_mut(self.nx).enumerate() {
-            // Lengths are right by construction: realfft only fails on lengths.
-            let _ = self
-                .r2c
-                .process_with_scratch(row, &mut self.row, &mut self.real_scratch);
-            for (kx, value) in self.row.iter().enumerate() {
+        for (j, row) in field.chunks_exact(self.nx).enumerate() {
+            for (c, &x) in self.row.iter_mut().zip(row) {
+                *c = Complex::new(x, 0.0);
+            }
+            self.forward_x
+                .process_with_scratch(&mut self.row, &mut self.scratch);
+            for (kx, value) in self.row[..self.nh].iter().enumerate() {
                 spectrum[kx * self.ny + j] = *value;
             }
         }
-        self.forward_y
-            .process_with_scratch(spectrum, &mut self.complex_scratch);
+        self.forward_y.process_with_scratch(spectrum, &mut self.scratch);
     }
 
     /// Unnormalised inverse transform Σ_k X(k) e^{+2πi k·n/N} of a
     /// kx-major half spectrum (overwritten) into the row-major grid `field`:
     /// `inverse(forward(x)) = nx · ny · x`.
     ///
-    /// The spectrum must be Hermitian (that of a real field); the imaginary
-    /// parts of the kx = 0 and Nyquist columns that rounding leaves are dropped.
+    /// The spectrum must be Hermitian (that of a real field): each row's
+    /// other half is its conjugate mirror, and the imaginary parts that
+    /// rounding leaves in the result are dropped.
     pub(crate) fn inverse(&mut self, spectrum: &mut [Complex<f64>], field: &mut [f64]) {
         debug_assert_eq!(field.len(), self.nx * self.ny);
         debug_assert_eq!(spectrum.len(), self.nh * self.ny);
-        self.inverse_y
-            .process_with_scratch(spectrum, &mut self.complex_scratch);
+        self.inverse_y.process_with_scratch(spectrum, &mut self.scratch);
         let nyquist = self.nx.is_multiple_of(2);
         for (j, row) in field.chunks_exact_mut(self.nx).enumerate() {
-            for (kx, value) in self.row.iter_mut().enumerate() {
-                *value = spectrum[kx * self.ny + j];
+            for kx in 0..self.nh {
+                self.row[kx] = spectrum[kx * self.ny + j];
             }
+            // After the transform along Y, row j of the half spectrum is the
+            // 1-D spectrum of the real row j: X(nx − kx) = conj X(kx).
             self.row[0].im = 0.0;
             if nyquist {
                 self.row[self.nh - 1].im = 0.0;
             }
-            let _ = self
-                .c2r
-                .process_with_scratch(&mut self.row, row, &mut self.real_scratch);
+            for kx in self.nh..self.nx {
+                self.row[kx] = self.row[self.nx - kx].conj();
+            }
+            self.inverse_x
+                .process_with_scratch(&mut self.row, &mut self.scratch);
+            for (x, c) in row.iter_mut().zip(&self.row) {
+                *x = c.re;
+            }
         }
     }
 }
