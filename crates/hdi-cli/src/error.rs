@@ -36,6 +36,16 @@ fn at(origin: &Option<Origin>) -> String {
     }
 }
 
+/// For a bad value the user did not give: where to change it.
+fn baseline_hint(origin: &Option<Origin>, e: &SliderError) -> &'static str {
+    match (origin, e) {
+        (None, SliderError::InvalidParameter { .. }) => {
+            " (a baseline value that no longer fits: set it too, in the config or with --set)"
+        }
+        _ => "",
+    }
+}
+
 /// What can stop a command. [`CliError::exit_code`] says how the process ends.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -85,7 +95,7 @@ pub enum CliError {
         message: String,
     },
     /// A value out of its valid range, or parameters that do not fit together.
-    #[error("{}{source}", at(.origin))]
+    #[error("{}{source}{}", at(.origin), baseline_hint(.origin, .source))]
     Invalid {
         /// Where the bad key was given (`None`: a baseline value).
         origin: Option<Origin>,

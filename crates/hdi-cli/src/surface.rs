@@ -83,8 +83,13 @@ pub fn surface(params: &Params, out: &Path) -> Result<SurfaceStats, CliError> {
         target: &target,
         max_lag: (3.0 * lambda_cells).ceil() as usize,
         marked: &marked,
+        ten_percent: f.kind == SurfaceKind::Random,
     };
-    let window = (10.0 * lambda_cells).ceil() as usize;
+    // About ten correlation lengths of a random surface, three waves of a sinusoid.
+    let window = match f.kind {
+        SurfaceKind::Sinusoidal => (3.0 * lambda_cells).ceil() as usize,
+        _ => (10.0 * lambda_cells).ceil() as usize,
+    };
     let svg_path = out.join("surface.svg");
     let svg = surface_svg(&plot, window.max(64)).map_err(|message| CliError::Plot {
         path: svg_path.clone(),

@@ -53,7 +53,7 @@ pub fn disk_grid(params: &Params) -> Result<(Surface, Option<String>), CliError>
             let s = Surface::from_heights(nx, ny, f.dx, f.dy, heights)
                 .map_err(|e| CliError::Run(e.into()))?;
             let note = format!(
-                "the {} surface is analytic in a run; here it is sampled at the nodes of a {nx} x {ny} grid of {} x {} m",
+                "the {} surface is analytic in a run; here it is sampled at the nodes of a {nx} x {ny} grid of {:e} x {:e} m",
                 kind_name(f.kind),
                 f.dx,
                 f.dy

@@ -5,7 +5,7 @@ use hdi_surface::Surface;
 use hdi_surface::stats::Autocorrelation;
 use plotters::prelude::*;
 
-use super::{FONT, text, tick};
+use super::{FONT, Mark, legend, text, tick};
 
 /// What the surface plot shows.
 #[derive(Clone)]
@@ -20,11 +20,17 @@ pub struct SurfacePlot<'a> {
     pub max_lag: usize,
     /// Lags marked with points [cells].
     pub marked: &'a [usize],
+    /// Whether to mark ρ = 0.1, the level that defines the correlation length (random
+    /// kinds).
+    pub ten_percent: bool,
 }
 
-/// Side of the height map window [nodes]: about ten correlation lengths, at most 160
-/// (a rectangle per run of equal colour keeps the SVG small).
-const MAX_WINDOW: usize = 160;
+/// Side of the height map window [nodes]: about ten correlation lengths, at most 400.
+const MAX_WINDOW: usize = 400;
+
+/// Most cells of the drawn map along a side: a wider window is drawn in block means
+/// of b × b nodes, so that the SVG stays well under 2 MB (at most 100² rectangles).
+const MAX_CELLS: usize = 100;
 
 /// Colour levels of the height map.
 const LEVELS: usize = 48;
@@ -61,11 +67,25 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
     let s = plot.surface;
     let w_x = window.min(s.nx()).clamp(1, MAX_WINDOW);
     let w_y = window.min(s.ny()).clamp(1, MAX_WINDOW);
+    let b = w_x.max(w_y).div_ceil(MAX_CELLS);
+    let (c_x, c_y) = ((w_x / b).max(1), (w_y / b).max(1));
+    let (w_x, w_y) = ((c_x * b).min(s.nx()), (c_y * b).min(s.ny()));
     let (dx_um, dy_um) = (s.dx() * 1e6, s.dy() * 1e6);
-    let nm: Vec<f64> = (0..w_y)
-        .flat_map(|j| (0..w_x).map(move |i| (i, j)))
-        .map(|(i, j)| s.node(i as isize, j as isize) * 1e9)
+    // Cell (ci, cj) holds the mean of nodes [ci b, (ci + 1) b) × [cj b, (cj + 1) b).
+    let block = |ci: usize, cj: usize| {
+        let mut sum = 0.0;
+        for j in cj * b..(cj + 1) * b {
+            for i in ci * b..(ci + 1) * b {
+                sum += s.node(i as isize, j as isize);
+            }
+        }
+        sum / (b * b) as f64 * 1e9
+    };
+    let nm: Vec<f64> = (0..c_y)
+        .flat_map(|cj| (0..c_x).map(move |ci| (ci, cj)))
+        .map(|(ci, cj)| block(ci, cj))
         .collect();
+    let (cdx, cdy) = (b as f64 * dx_um, b as f64 * dy_um);
     let (mut lo, mut hi) = nm
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
@@ -93,12 +113,17 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
         title.titled(&plot.title, (FONT, 20)).map_err(text)?;
         let (map_area, rest) = rest.split_horizontally(560);
         let (bar_area, acf_area) = rest.split_horizontally(110);
+        let (acf_area, acf_legend) = acf_area.split_vertically(440);
 
         // Height map; Y up, as the disk's frame.
         let (lx, ly) = (w_x as f64 * dx_um, w_y as f64 * dy_um);
         let mut chart = ChartBuilder::on(&map_area)
             .caption(
-                format!("height map of the first {w_x} x {w_y} nodes ({lx:.0} x {ly:.0} µm)"),
+                if b == 1 {
+                    format!("height map of the first {w_x} x {w_y} nodes ({lx:.0} x {ly:.0} µm)")
+                } else {
+                    format!("height map, first {w_x} x {w_y} nodes ({lx:.0} x {ly:.0} µm), means of {b} x {b}")
+                },
                 (FONT, 16),
             )
             .margin(10)
@@ -117,27 +142,42 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(text)?;
-        // One rectangle per run of equal level along a row: node (i, j) covers
-        // [i Δx, (i + 1) Δx) × [j Δy, (j + 1) Δy).
+        // One rectangle per run of equal level along a row, and rows of the same
+        // levels merged (a wave along X alone is one rectangle per run): node (i, j)
+        // covers [i Δx, (i + 1) Δx) × [j Δy, (j + 1) Δy).
+        let levels: Vec<Vec<usize>> = (0..c_y)
+            .map(|j| {
+                nm[j * c_x..(j + 1) * c_x]
+                    .iter()
+                    .map(|&v| level(v))
+                    .collect()
+            })
+            .collect();
         let mut cells = Vec::new();
-        for j in 0..w_y {
-            let row = &nm[j * w_x..(j + 1) * w_x];
+        let mut j = 0;
+        while j < c_y {
+            let mut j_end = j + 1;
+            while j_end < c_y && levels[j_end] == levels[j] {
+                j_end += 1;
+            }
+            let row = &levels[j];
             let mut start = 0;
-            while start < w_x {
-                let l = level(row[start]);
+            while start < c_x {
+                let l = row[start];
                 let mut end = start + 1;
-                while end < w_x && level(row[end]) == l {
+                while end < c_x && row[end] == l {
                     end += 1;
                 }
                 cells.push(Rectangle::new(
                     [
-                        (start as f64 * dx_um, j as f64 * dy_um),
-                        (end as f64 * dx_um, (j + 1) as f64 * dy_um),
+                        (start as f64 * cdx, j as f64 * cdy),
+                        (end as f64 * cdx, j_end as f64 * cdy),
                     ],
                     color(l).filled(),
                 ));
                 start = end;
             }
+            j = j_end;
         }
         chart.draw_series(cells).map_err(text)?;
 
@@ -195,14 +235,12 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .axis_desc_style((FONT, 15))
             .draw()
             .map_err(text)?;
-        chart
-            .draw_series(LineSeries::new(
-                vec![(0.0, 0.1), (l_max, 0.1)],
-                BLACK.mix(0.4),
-            ))
-            .map_err(text)?
-            .label("ρ = 0.1 (defines the correlation length)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.4)));
+        let grey = RGBColor(150, 150, 150);
+        if plot.ten_percent {
+            chart
+                .draw_series(LineSeries::new(vec![(0.0, 0.1), (l_max, 0.1)], grey))
+                .map_err(text)?;
+        }
         let blue = RGBColor(31, 119, 180);
         let orange = RGBColor(255, 127, 14);
         let measured = |along_x: bool| -> Vec<(f64, f64)> {
@@ -248,7 +286,12 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .collect();
         if !target_x.is_empty() {
             chart
-                .draw_series(DashedLineSeries::new(target_x, 7, 4, BLACK.stroke_width(2)))
+                .draw_series(DashedLineSeries::new(
+                    target_x.clone(),
+                    7,
+                    4,
+                    BLACK.stroke_width(2),
+                ))
                 .map_err(text)?
                 .label(if same {
                     "target (X and Y)"
@@ -265,7 +308,12 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .collect();
         if !target_y.is_empty() && !same {
             chart
-                .draw_series(DashedLineSeries::new(target_y, 2, 3, BLACK.stroke_width(2)))
+                .draw_series(DashedLineSeries::new(
+                    target_y.clone(),
+                    2,
+                    3,
+                    BLACK.stroke_width(2),
+                ))
                 .map_err(text)?
                 .label("target along Y")
                 .legend(|(x, y)| {
@@ -288,14 +336,34 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
                 )
             }))
             .map_err(text)?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, 13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(text)?;
+        let mut entries = vec![
+            (
+                Mark::Line(blue, 2, false),
+                "measured along X, ρ(ℓ, 0) (dots: the lags in the JSON)".to_owned(),
+            ),
+            (
+                Mark::Line(orange, 2, false),
+                "measured along Y, ρ(0, ℓ)".to_owned(),
+            ),
+        ];
+        match (target_x.is_empty(), target_y.is_empty() || same) {
+            (true, _) => entries.push((Mark::Blank, "(no target ACF for this kind)".to_owned())),
+            (false, true) => entries.push((
+                Mark::Line(BLACK, 2, true),
+                "target, along X and Y".to_owned(),
+            )),
+            (false, false) => {
+                entries.push((Mark::Line(BLACK, 2, true), "target along X".to_owned()));
+                entries.push((Mark::Line(BLACK, 1, true), "target along Y".to_owned()));
+            }
+        }
+        if plot.ten_percent {
+            entries.push((
+                Mark::Line(grey, 1, false),
+                "ρ = 0.1: its lag is the correlation length".to_owned(),
+            ));
+        }
+        legend(&acf_legend, 14, &entries)?;
         root.present().map_err(text)?;
     }
     Ok(svg)
