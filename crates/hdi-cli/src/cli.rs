@@ -154,9 +154,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let (_, s) = crate::simulate::simulate(&p, &a.out, a.quiet)?;
             if !a.quiet {
                 eprintln!(
-                    "z1max = {:.4} nm, max contact pressure = {:.4} GPa, {} steps, {:.1} s; wrote {}",
+                    "z1max = {:.4} nm, max contact pressure = {:.1} MPa, {} steps, {:.1} s; wrote {}",
                     s.z1max * 1e9,
-                    s.max_contact_pressure * 1e-9,
+                    s.max_contact_pressure * 1e-6,
                     s.steps,
                     s.wall_time,
                     a.out.display()
