@@ -36,12 +36,20 @@ pub struct PadKinematics {
     pub disk: f64,
 }
 
-/// The kinematics of the three pads at the last point [`Tripad::kinematics`] evaluated,
-/// keyed by the bits of t and y (`None`: nothing evaluated yet).
-#[derive(Debug, Clone, Copy, Default)]
-struct KinematicsCache {
-    key: Option<(u64, [u64; 6])>,
-    pads: [PadKinematics; 3],
+/// The bit patterns of (t, y), the key of the kinematics cache.
+type Key = [u64; 7];
+
+#[inline]
+fn key(t: f64, y: &State) -> Key {
+    [
+        t.to_bits(),
+        y[0].to_bits(),
+        y[1].to_bits(),
+        y[2].to_bits(),
+        y[3].to_bits(),
+        y[4].to_bits(),
+        y[5].to_bits(),
+    ]
 }
 
 /// The tripad over its disk, with the discrete state (bridges, regimes) of each pad.
@@ -75,8 +83,10 @@ pub struct Tripad<'d> {
     contacts: [PadContact; 3],
     /// Bridge state and regime of each pad; the regime is fixed between events.
     pub states: [PadState; 3],
-    /// The three pads' kinematics at the last point evaluated.
-    last: Cell<KinematicsCache>,
+    /// Key (the bits of t and y) of the last point [`Tripad::kinematics`] evaluated...
+    last_key: Cell<Key>,
+    /// ... and the three pads' kinematics there (always the pair of a real evaluation).
+    last_pads: Cell<[PadKinematics; 3]>,
 }
 
 impl<'d> Tripad<'d> {
@@ -123,7 +133,7 @@ impl<'d> Tripad<'d> {
         let laws = [law(&contacts[0])?, law(&contacts[1])?, law(&contacts[2])?];
         let s = &params.slider;
         let u = &params.suspension;
-        Ok(Tripad {
+        let sys = Tripad {
             disk,
             pads: [
                 (s.pads[0].x, s.pads[0].y),
@@ -150,8 +160,14 @@ impl<'d> Tripad<'d> {
                 left_film_at: 0.0,
                 regime: Regime::Flying,
             }; 3],
-            last: Cell::new(KinematicsCache::default()),
-        })
+            last_key: Cell::new(key(0.0, &State::zeros())),
+            last_pads: Cell::new([PadKinematics::default(); 3]),
+        };
+        // Fill the cache with a real evaluation, so that key and values always agree.
+        let (t, y) = (0.0, State::zeros());
+        sys.last_pads
+            .set([sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)]);
+        Ok(sys)
     }
 
     /// The regime of each pad.
@@ -218,16 +234,16 @@ impl<'d> Tripad<'d> {
     #[inline]
     #[must_use]
     pub fn kinematics(&self, t: f64, y: &State) -> [PadKinematics; 3] {
-        let key = (t.to_bits(), std::array::from_fn(|r| y[r].to_bits()));
-        let last = self.last.get();
-        if last.key == Some(key) {
-            return last.pads;
+        let k = key(t, y);
+        let last = self.last_key.get();
+        // Element by element (an array `==` of 56 bytes becomes a memcmp call); t first,
+        // as it differs at most stages.
+        if (0..7).all(|r| last[r] == k[r]) {
+            return self.last_pads.get();
         }
         let pads = [self.pad(0, t, y), self.pad(1, t, y), self.pad(2, t, y)];
-        self.last.set(KinematicsCache {
-            key: Some(key),
-            pads,
-        });
+        self.last_key.set(k);
+        self.last_pads.set(pads);
         pads
     }
 
