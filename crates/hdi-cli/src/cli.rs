@@ -7,6 +7,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 use hdi_slider::Params;
+use hdi_study::Shard;
 
 use crate::config;
 use crate::error::CliError;
@@ -29,7 +30,8 @@ Examples:
   hdi simulate --out out/                     # the baseline run (0.8 ms simulated)
   hdi simulate --config run.toml --set surface.rms=1.5e-9 --out out-rms15/
   hdi simulate --set surface.lambda_star=4 --set solver.policy=adaptive --out out-l4/
-  hdi surface --set surface.lambda_star=80 --out disk80/";
+  hdi surface --set surface.lambda_star=80 --out disk80/
+  hdi study --config studies/fig8.toml --out out/fig8/";
 
 /// The `hdi` command.
 #[derive(Debug, Parser)]
@@ -78,6 +80,68 @@ analytic in a run; here they are sampled at the grid's nodes.",
         after_help = "Examples:\n  hdi surface --out disk/\n  hdi surface --set surface.lambda_star=4 --set surface.seed=7 --out disk4/"
     )]
     Surface(SurfaceArgs),
+    /// Run a study (a design of runs) and fit the paper's regression; `study merge` joins shards.
+    #[command(
+        long_about = "Run every run of a study config's design, in parallel over the cores, appending each finished run to --out/runs.csv at once: a study that is killed keeps every run it finished, and the same command resumes it. Then, when all runs are there, write regression.json and regression.md (the paper's Table I: log-log least squares of z1max and the peak contact pressure over the runs with 0 < z1max < 10 nm, beside the paper's values), coefficients.svg (its Fig. 12) and, for a one-factor design, <config stem>.svg and <config stem>_pressure.svg (its Figs. 8-11).
+
+A study config is a TOML file with a [design] table in the paper's display units (nm, m/s, mg, mN, mJ/m²) and, optionally, model tables in SI, as `hdi params` prints them; the studies/ folder holds one for each of the paper's figures. --shard K/N runs only the runs with index % N == K (K from 0), for a cluster's job array; `hdi study merge` joins them.",
+        after_help = "Examples:\n  hdi study --config studies/fig8.toml --out out/fig8/\n  hdi study --config studies/table1.toml --out shard0/ --shard 0/4\n  hdi study merge --config studies/table1.toml --out out/table1/ shard0/ shard1/ shard2/ shard3/"
+    )]
+    Study(StudyArgs),
+}
+
+/// Arguments of `hdi study`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct StudyArgs {
+    /// `merge`, or nothing to run a study.
+    #[command(subcommand)]
+    pub action: Option<StudyAction>,
+    /// The study config: a [design] table and model tables.
+    #[arg(short, long, value_name = "FILE", required = true)]
+    pub config: Option<PathBuf>,
+    /// Set one model parameter by its dotted key, in SI units, for every run.
+    #[arg(short, long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Output directory: runs.csv, regression.*, plots. A rerun resumes it.
+    #[arg(short, long, value_name = "DIR", required = true)]
+    pub out: Option<PathBuf>,
+    /// Run only the runs with index % N == K (K from 0).
+    #[arg(long, value_name = "K/N", default_value = "0/1")]
+    pub shard: Shard,
+    /// Worker threads (default: one per core). Results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// The subcommands of `hdi study`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum StudyAction {
+    /// Join the runs.csv of shards into one study and fit its regression.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `hdi study merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The study config (for the one-factor plots of a grid design).
+    #[arg(short, long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Output directory of the joined study.
+    #[arg(short, long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// The shards' output directories.
+    #[arg(value_name = "SHARD_DIR", required = true, num_args = 1..)]
+    pub shards: Vec<PathBuf>,
+}
+
+/// The file stem of a study config (`fig8` for `studies/fig8.toml`), naming its plots.
+fn stem(path: Option<&std::path::Path>) -> String {
+    path.and_then(|p| p.file_stem())
+        .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
 }
 
 /// Where the parameters come from: a config file and `--set` overrides.
@@ -179,5 +243,54 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Study(a) => match a.action {
+            Some(StudyAction::Merge(m)) => {
+                let design = match &m.config {
+                    Some(c) => Some(crate::study::load(c, &[])?.design),
+                    None => None,
+                };
+                let (records, written) = crate::study::merge(
+                    &m.shards,
+                    &m.out,
+                    design.as_ref(),
+                    &stem(m.config.as_deref()),
+                )?;
+                eprintln!("{} runs joined into {}", records.len(), m.out.display());
+                for w in written {
+                    eprintln!("wrote {}", w.display());
+                }
+                Ok(())
+            }
+            None => {
+                // clap requires both without a subcommand.
+                let (Some(config), Some(out)) = (a.config.as_deref(), a.out.as_deref()) else {
+                    unreachable!("clap requires --config and --out");
+                };
+                let cfg = crate::study::load(config, &a.set)?;
+                let r = crate::study::study(
+                    &cfg,
+                    &stem(Some(config)),
+                    out,
+                    a.shard,
+                    a.threads,
+                    a.quiet,
+                )?;
+                let s = &r.summary;
+                eprintln!(
+                    "{} runs in the design, {} in this shard: {} already done, {} ran ({} ok, {} failed); {}",
+                    s.design_runs,
+                    s.shard_runs,
+                    s.skipped,
+                    s.ran,
+                    s.ok,
+                    s.failed,
+                    s.runs_csv.display()
+                );
+                for w in r.written {
+                    eprintln!("wrote {}", w.display());
+                }
+                Ok(())
+            }
+        },
     }
 }

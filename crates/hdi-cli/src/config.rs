@@ -37,13 +37,26 @@ struct Given {
 /// [`CliError::UnknownKey`], [`CliError::BadValue`] or [`CliError::Invalid`], each
 /// naming the key and where it was given.
 pub fn load(config: Option<&Path>, sets: &[String]) -> Result<Params, CliError> {
+    load_except(config, sets, &[])
+}
+
+/// As [`load`], leaving out the config file's top-level tables named in `skip` (a
+/// study config's `[design]`, which is not a model parameter).
+///
+/// # Errors
+/// As [`load`].
+pub fn load_except(
+    config: Option<&Path>,
+    sets: &[String],
+    skip: &[&str],
+) -> Result<Params, CliError> {
     let mut given = Vec::new();
     if let Some(path) = config {
         let text = std::fs::read_to_string(path).map_err(|source| CliError::ReadConfig {
             path: path.to_owned(),
             source,
         })?;
-        given.extend(file_values(path, &text)?);
+        given.extend(file_values(path, &text, skip)?);
     }
     for arg in sets {
         given.push(set_value(arg)?);
@@ -254,7 +267,7 @@ fn line_of(text: &str, offset: usize) -> usize {
 
 /// The values of a config file: one per key of a section (an array such as
 /// `slider.pads` is one value), with their lines.
-fn file_values(path: &Path, text: &str) -> Result<Vec<Given>, CliError> {
+fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, CliError> {
     let syntax = |e: toml::de::Error| CliError::Syntax {
         path: path.to_owned(),
         line: e.span().map_or(1, |s| line_of(text, s.start)),
@@ -267,7 +280,7 @@ fn file_values(path: &Path, text: &str) -> Result<Vec<Given>, CliError> {
         line: lines.get(dotted).copied().unwrap_or(1),
     };
     let mut out = Vec::new();
-    for (section, v) in &table {
+    for (section, v) in table.iter().filter(|(k, _)| !skip.contains(&k.as_str())) {
         let Some(inner) = v.as_table() else {
             let path_ = vec![Step::Key(section.clone())];
             check_known(&path_, section, &origin(section))?;

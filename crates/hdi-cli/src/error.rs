@@ -129,6 +129,9 @@ pub enum CliError {
     /// The run failed (chattering, a non-finite state, a surface that cannot be built).
     #[error("the run failed: {0}")]
     Run(SliderError),
+    /// A study's design, shard or records are bad, or its outputs cannot be written.
+    #[error("study: {0}")]
+    Study(hdi_study::StudyError),
 }
 
 impl CliError {
@@ -144,6 +147,13 @@ impl CliError {
             | CliError::BadValue { .. }
             | CliError::Invalid { .. }
             | CliError::OutDir { .. } => 2,
+            CliError::Study(e) => match e {
+                hdi_study::StudyError::Config { .. }
+                | hdi_study::StudyError::ConfigParse { .. }
+                | hdi_study::StudyError::Shard { .. }
+                | hdi_study::StudyError::Conflict { .. } => 2,
+                _ => 1,
+            },
             CliError::Write { .. } | CliError::Plot { .. } | CliError::Run(_) => 1,
         }
     }

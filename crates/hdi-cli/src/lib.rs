@@ -54,6 +54,7 @@ mod keys;
 pub mod plot;
 mod progress;
 mod simulate;
+mod study;
 mod summary;
 mod surface;
 mod surface_stats;

@@ -496,6 +496,26 @@ impl Params {
         }
     }
 
+    /// A named calibration beside the baseline (issue 8; `docs/reproduction.md`): a
+    /// 0.1 mg slider (inertias m a²/3, m c²/3 follow) with a contact damping ratio of
+    /// 0.05, every other value the baseline's.
+    ///
+    /// With the baseline's 1.6 mg the pads' contact modes (69–141 kHz) sit far below
+    /// the rate at which disk features pass under a pad (V/λ = 500 kHz at λ* = 10 and
+    /// 10 m/s): the slider filters the undulation, and z1max falls with the velocity
+    /// and the mass, against the paper. The lighter slider moves the contact modes to
+    /// 280–560 kHz, where the pad follows the disk and is launched off its crests, and
+    /// the paper's trends come back: z1max grows with σ, V and m, and falls with λ*, ζ,
+    /// F and h (the surface energy's trend does not come back: see the report). The
+    /// baseline is not changed by it.
+    #[must_use]
+    pub fn paper_calibrated() -> Self {
+        let mut p = Self::paper_baseline();
+        p.slider.mass = 0.1e-6;
+        p.contact.damping_ratio = 0.05;
+        p
+    }
+
     /// Checks every field once; the error names the first bad field, its value and the
     /// valid range.
     ///
@@ -651,8 +671,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn baseline_is_valid() {
+    fn baseline_and_calibration_are_valid() {
         Params::paper_baseline().validate().unwrap();
+        let c = Params::paper_calibrated();
+        c.validate().unwrap();
+        // Only the two named values differ from the baseline.
+        let mut b = Params::paper_baseline();
+        b.slider.mass = c.slider.mass;
+        b.contact.damping_ratio = c.contact.damping_ratio;
+        assert_eq!(b, c);
     }
 
     #[test]
