@@ -105,6 +105,7 @@ struct Point {
     label: String,
     rhs: u64,
     steps: u64,
+    rejected: u64,
     z1max: f64,
     gap_end: f64,
     seconds: f64,
@@ -120,6 +121,7 @@ fn point(label: String, p: Params) -> Point {
         label,
         rhs: r.summary.work.rhs_calls,
         steps: r.summary.work.steps,
+        rejected: r.summary.work.rejected,
         z1max: r.summary.z1max,
         gap_end: *r.trajectory.gap[0].last().unwrap(),
         seconds,
@@ -129,15 +131,16 @@ fn point(label: String, p: Params) -> Point {
 
 fn table(points: &[Point], reference: &Point) {
     println!(
-        "| run | rhs calls | steps | z1max [nm] | z1max error [nm] | pad-1 gap at T, error [nm] | pad-1 regimes as ref. | wall [s] |"
+        "| run | rhs calls | steps (rejected) | z1max [nm] | z1max error [nm] | pad-1 gap at T, error [nm] | pad-1 regimes as ref. | wall [s] |"
     );
     println!("|---|---:|---:|---:|---:|---:|:---:|---:|");
     for q in points {
         println!(
-            "| {} | {} | {} | {:.6} | {:.2e} | {:.2e} | {} | {:.2} |",
+            "| {} | {} | {} ({}) | {:.6} | {:.2e} | {:.2e} | {} | {:.2} |",
             q.label,
             q.rhs,
             q.steps,
+            q.rejected,
             q.z1max * 1e9,
             (q.z1max - reference.z1max).abs() * 1e9,
             (q.gap_end - reference.gap_end).abs() * 1e9,
