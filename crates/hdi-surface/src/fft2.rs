@@ -80,7 +80,8 @@ impl Fft2 {
                 spectrum[kx * self.ny + j] = *value;
             }
         }
-        self.forward_y.process_with_scratch(spectrum, &mut self.scratch);
+        self.forward_y
+            .process_with_scratch(spectrum, &mut self.scratch);
     }
 
     /// Unnormalised inverse transform Σ_k X(k) e^{+2πi k·n/N} of a
@@ -93,7 +94,8 @@ impl Fft2 {
     pub(crate) fn inverse(&mut self, spectrum: &mut [Complex<f64>], field: &mut [f64]) {
         debug_assert_eq!(field.len(), self.nx * self.ny);
         debug_assert_eq!(spectrum.len(), self.nh * self.ny);
-        self.inverse_y.process_with_scratch(spectrum, &mut self.scratch);
+        self.inverse_y
+            .process_with_scratch(spectrum, &mut self.scratch);
         let nyquist = self.nx.is_multiple_of(2);
         for (j, row) in field.chunks_exact_mut(self.nx).enumerate() {
             for kx in 0..self.nh {
