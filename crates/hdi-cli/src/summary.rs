@@ -23,9 +23,11 @@ pub struct PadFile {
     pub pad: usize,
     /// Maximum gap max g_i [m] (negative: the pad never left the disk).
     pub max_gap: f64,
+    /// Time of the maximum gap [s].
+    pub max_gap_time: f64,
     /// Minimum gap min g_i [m] (the deepest indentation, negated).
     pub min_gap: f64,
-    /// Maximum contact pressure [Pa] (tracked for pad 1 only; 0 for pads 2 and 3).
+    /// Maximum contact pressure p_c = F_c/(π a_H²) [Pa].
     pub max_contact_pressure: f64,
     /// Fraction of the window in each regime [-].
     pub regime_fractions: RegimeFractions,
@@ -43,6 +45,8 @@ pub struct SummaryFile {
     /// Maximum bouncing height of pad 1 over the window, max g_1 [m] (negative: pad 1
     /// never left the disk).
     pub z1max: f64,
+    /// Time at which pad 1 reached z1max [s].
+    pub z1max_time: f64,
     /// Maximum contact pressure of pad 1 over the window [Pa].
     pub max_contact_pressure: f64,
     /// Start of the statistics window [s] (= solver.settle_time).
@@ -85,6 +89,7 @@ impl SummaryFile {
                 PadFile {
                     pad: i + 1,
                     max_gap: p.max_gap,
+                    max_gap_time: p.max_gap_time,
                     min_gap: p.min_gap,
                     max_contact_pressure: p.max_contact_pressure,
                     regime_fractions: RegimeFractions {
@@ -106,6 +111,7 @@ impl SummaryFile {
         SummaryFile {
             version: env!("CARGO_PKG_VERSION"),
             z1max: s.z1max,
+            z1max_time: s.z1max_time,
             max_contact_pressure: s.max_contact_pressure,
             window_start: s.window_start,
             window_end: s.window_end,

@@ -252,6 +252,7 @@ impl Window {
         let pad = PadSummary {
             max_gap: f64::NEG_INFINITY,
             min_gap: f64::INFINITY,
+            max_gap_time: start,
             max_contact_pressure: 0.0,
             regime_fractions: [0.0; 4],
             events: EventCounts::default(),
@@ -264,10 +265,18 @@ impl Window {
         }
     }
 
-    fn gap(&mut self, pad: usize, g: f64) {
+    fn gap(&mut self, pad: usize, g: f64, t: f64) {
         let p = &mut self.pads[pad];
-        p.max_gap = p.max_gap.max(g);
+        if g > p.max_gap {
+            p.max_gap = g;
+            p.max_gap_time = t;
+        }
         p.min_gap = p.min_gap.min(g);
+    }
+
+    fn pressure(&mut self, pad: usize, p: f64) {
+        let best = &mut self.pads[pad].max_contact_pressure;
+        *best = best.max(p);
     }
 }
 
@@ -375,6 +384,55 @@ impl<'a> Runner<'a> {
         f.contact / (std::f64::consts::PI * a * a)
     }
 
+    /// Maximum gap and peak contact pressure of pad `i` over one accepted step from
+    /// (t0, k0) to (t1, k1) taken in `regime`, counting only what lies in the window.
+    ///
+    /// Between the step's ends the pad's gap is the cubic Hermite of its values and
+    /// rates; its interior maximum is where that cubic is stationary, and the contact
+    /// pressure's interior peak where the linear contact force along it is.
+    fn step_statistics(
+        &self,
+        win: &mut Window,
+        i: usize,
+        regime: Regime,
+        (t0, k0): (f64, &PadKinematics),
+        (t1, k1): (f64, &PadKinematics),
+    ) {
+        let settle = win.start;
+        let hs = t1 - t0;
+        let (m0, m1) = (hs * k0.gap_rate, hs * k1.gap_rate);
+        win.gap(i, k1.gap, t1);
+        let [c0, c1] = hermite_stationary(k0.gap, m0, k1.gap, m1);
+        let c2 = (t0 < settle).then(|| (settle - t0) / hs);
+        for s in [c0, c1, c2].into_iter().flatten() {
+            if t0 + s * hs >= settle {
+                win.gap(i, hermite(k0.gap, m0, k1.gap, m1, s), t0 + s * hs);
+            }
+        }
+        let mut pmax = self.pressure(i, k1, t1);
+        if t0 >= settle {
+            pmax = pmax.max(self.pressure(i, k0, t0));
+        }
+        if regime == Regime::Contacting {
+            let c = self.sys.contacts()[i];
+            let [a0, a1, a2, a3] = hermite_coefficients(k0.gap, m0, k1.gap, m1);
+            for s in contact_force_stationary(k0.gap, m0, k1.gap, m1, c.stiffness, c.damping / hs)
+                .into_iter()
+                .flatten()
+            {
+                if t0 + s * hs >= settle {
+                    let k = PadKinematics {
+                        gap: a0 + s * (a1 + s * (a2 + s * a3)),
+                        gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
+                        disk: 0.0,
+                    };
+                    pmax = pmax.max(self.pressure(i, &k, t0 + s * hs));
+                }
+            }
+        }
+        win.pressure(i, pmax);
+    }
+
     fn sample(&self, traj: &mut Trajectory, t: f64, y: &State) {
         traj.t.push(t);
         traj.z.push(y[0]);
@@ -430,11 +488,10 @@ impl<'a> Runner<'a> {
 
         let mut t0 = 0.0;
         let mut y_prev = y0;
-        let k0 = self.sys.kinematics(0.0, &y0);
-        let mut k1_prev = k0[0];
+        let mut kin_prev = self.sys.kinematics(0.0, &y0);
         if settle == 0.0 {
-            for (i, k) in k0.iter().enumerate() {
-                win.gap(i, k.gap);
+            for (i, k) in kin_prev.iter().enumerate() {
+                win.gap(i, k.gap, 0.0);
             }
         }
         let adaptive = matches!(v.policy, Policy::Adaptive);
@@ -458,8 +515,8 @@ impl<'a> Runner<'a> {
             let outcome = stepper.step(&self.sys, h).map_err(|e| self.map_ode(e))?;
             let t1 = stepper.t();
             let y1 = *stepper.y();
-            // The stepper has just evaluated the events at (t1, y1): pad 1 is cached.
-            let k1 = self.sys.kinematics(t1, &y1)[0];
+            // The stepper has just evaluated the events at (t1, y1): the pads are cached.
+            let kin = self.sys.kinematics(t1, &y1);
 
             // Statistics over the part of [t0, t1] inside the window.
             let lo = t0.max(settle);
@@ -467,53 +524,9 @@ impl<'a> Runner<'a> {
                 for (i, r) in during.iter().enumerate() {
                     win.time[i][regime_index(*r)] += t1 - lo;
                 }
-                let gaps = stepper.events();
                 for i in 0..3 {
-                    win.gap(i, gaps[EVENTS_PER_PAD * i + 1]);
+                    self.step_statistics(&mut win, i, during[i], (t0, &kin_prev[i]), (t1, &kin[i]));
                 }
-                // Pad 1's interior maximum from the cubic Hermite of its gap.
-                let hs = t1 - t0;
-                let (m0, m1) = (hs * k1_prev.gap_rate, hs * k1.gap_rate);
-                let [c0, c1] = hermite_stationary(k1_prev.gap, m0, k1.gap, m1);
-                let c2 = (t0 < settle).then(|| (settle - t0) / hs);
-                for s in [c0, c1, c2].into_iter().flatten() {
-                    if t0 + s * hs >= settle {
-                        win.gap(0, hermite(k1_prev.gap, m0, k1.gap, m1, s));
-                    }
-                }
-                let mut pmax = self.pressure(0, &k1, t1);
-                if t0 >= settle {
-                    pmax = pmax.max(self.pressure(0, &k1_prev, t0));
-                }
-                // Pad 1's interior peak of contact pressure, where the linear law's force
-                // along the same Hermite gap is stationary.
-                if during[0] == Regime::Contacting {
-                    let c = self.sys.contacts()[0];
-                    for s in contact_force_stationary(
-                        k1_prev.gap,
-                        m0,
-                        k1.gap,
-                        m1,
-                        c.stiffness,
-                        c.damping / hs,
-                    )
-                    .into_iter()
-                    .flatten()
-                    {
-                        if t0 + s * hs >= settle {
-                            let [a0, a1, a2, a3] =
-                                hermite_coefficients(k1_prev.gap, m0, k1.gap, m1);
-                            let k = PadKinematics {
-                                gap: a0 + s * (a1 + s * (a2 + s * a3)),
-                                gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
-                                disk: 0.0,
-                            };
-                            pmax = pmax.max(self.pressure(0, &k, t0 + s * hs));
-                        }
-                    }
-                }
-                let best = &mut win.pads[0].max_contact_pressure;
-                *best = best.max(pmax);
             }
 
             // Output samples in (t0, t1], by cubic Hermite interpolation of the state;
@@ -552,14 +565,15 @@ impl<'a> Runner<'a> {
                 }
                 stepper.refresh_events(&self.sys);
                 if t1 >= settle {
-                    let p = self.pressure(0, &k1, t1);
-                    let pmax = &mut win.pads[0].max_contact_pressure;
-                    *pmax = pmax.max(p);
+                    // The new regime's pressure at the landing (a damper's jump on touching).
+                    for (i, k) in kin.iter().enumerate() {
+                        win.pressure(i, self.pressure(i, k, t1));
+                    }
                 }
             }
             t0 = t1;
             y_prev = y1;
-            k1_prev = k1;
+            kin_prev = kin;
         }
 
         let span = (win.end - win.start).max(f64::MIN_POSITIVE);
@@ -571,6 +585,7 @@ impl<'a> Runner<'a> {
         let st = stepper.stats();
         let summary = Summary {
             z1max: win.pads[0].max_gap,
+            z1max_time: win.pads[0].max_gap_time,
             max_contact_pressure: win.pads[0].max_contact_pressure,
             window_start: win.start,
             window_end: win.end,

@@ -92,6 +92,8 @@ impl EventCounts {
 pub struct PadSummary {
     /// Maximum gap max g_i [m] (negative: the pad never left the disk).
     pub max_gap: f64,
+    /// Time of the maximum gap [s].
+    pub max_gap_time: f64,
     /// Minimum gap min g_i [m] (the deepest indentation, negated).
     pub min_gap: f64,
     /// Maximum contact pressure p_c = F_c/(π a_H²) [Pa].
@@ -129,6 +131,8 @@ pub struct Summary {
     /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) over the window [m]
     /// (negative: pad 1 never left the disk).
     pub z1max: f64,
+    /// Time at which pad 1 reached z1max [s].
+    pub z1max_time: f64,
     /// Maximum contact pressure of pad 1 over the window [Pa].
     pub max_contact_pressure: f64,
     /// Start of the statistics window [s].

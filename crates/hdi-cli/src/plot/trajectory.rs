@@ -47,11 +47,12 @@ pub fn trajectory_svg(params: &Params, run: &Run) -> Result<String, String> {
         }
     };
 
-    // The sample where g1 peaks inside the window: the z1max marker.
-    let peak = (0..us.len())
-        .filter(|&k| us[k] >= settle)
-        .max_by(|&a, &b| gap[a].total_cmp(&gap[b]))
-        .map(|k| (us[k], gap[k]));
+    // The z1max marker, at the time the run found it (inside a step, between samples).
+    let peak = run
+        .summary
+        .z1max
+        .is_finite()
+        .then(|| (run.summary.z1max_time * 1e6, z1max));
 
     let grey = RGBColor(190, 190, 190);
     let film = RGBColor(30, 120, 200);
