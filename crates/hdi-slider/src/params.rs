@@ -496,23 +496,27 @@ impl Params {
         }
     }
 
-    /// A named calibration beside the baseline (issue 8; `docs/reproduction.md`): a
-    /// 0.1 mg slider (inertias m a²/3, m c²/3 follow) with a contact damping ratio of
-    /// 0.05, every other value the baseline's.
+    /// A named calibration beside the baseline (issue 8; `docs/reproduction.md` gives
+    /// the evidence): a 0.1 mg slider (inertias m a²/3, m c²/3 follow), a contact
+    /// damping ratio of 0.05 and a friction coefficient of 0.1; every other value is
+    /// the baseline's, and the baseline is not changed by it.
     ///
-    /// With the baseline's 1.6 mg the pads' contact modes (69–141 kHz) sit far below
-    /// the rate at which disk features pass under a pad (V/λ = 500 kHz at λ* = 10 and
-    /// 10 m/s): the slider filters the undulation, and z1max falls with the velocity
-    /// and the mass, against the paper. The lighter slider moves the contact modes to
-    /// 280–560 kHz, where the pad follows the disk and is launched off its crests, and
-    /// the paper's trends come back: z1max grows with σ, V and m, and falls with λ*, ζ,
-    /// F and h (the surface energy's trend does not come back: see the report). The
-    /// baseline is not changed by it.
-    #[must_use]
+    /// - With the baseline's 1.6 mg the pads' contact modes (69–141 kHz) sit far below
+    ///   the rate at which disk features pass under a pad (V/λ = 500 kHz at λ* = 10
+    ///   and 10 m/s): the slider filters the undulation, and z1max falls with V and m,
+    ///   against the paper. The 0.1 mg slider has its contact modes at 280–560 kHz,
+    ///   where a pad follows the disk and is launched off its crests, and z1max grows
+    ///   with σ and V and falls with λ*, as the paper's.
+    /// - With μ = 0.3 the friction moment about the leading pads, e μ (F + 2F_m),
+    ///   exceeds the load's restoring moment F x₂ once γ > 35.7 mJ/m² (F = 1 mN): a
+    ///   lifted trailing pad is then pitched further up until the gimbal holds it,
+    ///   microns off the disk, and z1max grows with γ. With μ = 0.1 that threshold is
+    ///   123 mJ/m², past the study's range, and z1max falls with γ, as the paper's.
     pub fn paper_calibrated() -> Self {
         let mut p = Self::paper_baseline();
         p.slider.mass = 0.1e-6;
         p.contact.damping_ratio = 0.05;
+        p.contact.friction = 0.1;
         p
     }
 
@@ -675,10 +679,11 @@ mod tests {
         Params::paper_baseline().validate().unwrap();
         let c = Params::paper_calibrated();
         c.validate().unwrap();
-        // Only the two named values differ from the baseline.
+        // Only the three named values differ from the baseline.
         let mut b = Params::paper_baseline();
         b.slider.mass = c.slider.mass;
         b.contact.damping_ratio = c.contact.damping_ratio;
+        b.contact.friction = c.contact.friction;
         assert_eq!(b, c);
     }
 
