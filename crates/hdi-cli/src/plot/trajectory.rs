@@ -52,7 +52,7 @@ pub fn trajectory_svg(params: &Params, run: &Run) -> Result<String, String> {
         .summary
         .z1max
         .is_finite()
-        .then(|| (run.summary.z1max_time * 1e6, z1max));
+        .then_some((run.summary.z1max_time * 1e6, z1max));
 
     let grey = RGBColor(190, 190, 190);
     let film = RGBColor(30, 120, 200);
