@@ -30,19 +30,21 @@ fn fixed_steps_converge_and_the_papers_are_fine_enough() {
         .iter()
         .map(|&s| (z1max(s) - fine).abs())
         .collect();
-    eprintln!("fine {fine:e} errors {errors:?}");
     // Converging: each refinement brings z1max closer to the finest run.
     assert!(
         errors[0] > errors[1] && errors[1] >= errors[2],
         "errors {errors:?} m"
     );
-    // The paper's steps: within 1e-4 nm (1e-13 m) of the 10× finer run. A fourth-order
-    // method at ω h ≈ 0.09 (the bounce mode, 1e-10 s steps) leaves a local error of
-    // (ωh)⁵/120 ≈ 5e-8 of the motion's nm scale; the event landings (to 1e-6 of a step)
-    // and the Hermite maximum within a step add less. 1e-4 nm is the figure the
-    // paper's Fig. 7 could resolve a thousand times over (it prints 0.0135 nm).
+    // The paper's steps against steps ten times finer: within 1e-16 m (1e-7 nm).
+    // At 1e-10 s in contact the fourth-order local error is (ωh)⁵/120 ≈ 5e-23 of the
+    // motion for the bounce mode (ωh ≈ 9e-5): nothing. What is left is the event
+    // landing, up to 1e-6 of a step past each crossing: 1e-16 s at gap rates of order
+    // 1e-3 m/s moves the path by ~1e-19 m per landing, ~1e-18 m over the run (measured:
+    // 3.4e-18 m; 7.3e-18 m at 3× the paper's steps, 1.7e-16 m at 10×). 1e-16 m leaves
+    // room for that accumulation and is still a hundred-thousandth of the 0.0135 nm
+    // that the paper prints.
     assert!(
-        errors[2] < 1e-13,
+        errors[2] < 1e-16,
         "paper steps against 10x finer: {:e} m",
         errors[2]
     );
