@@ -270,6 +270,9 @@ impl<const N: usize> Stepper<N> {
             return Err(OdeError::InvalidStep { h });
         }
         let m = sys.event_count();
+        if m == 0 && self.g.is_empty() && matches!(self.options.control, StepControl::Fixed) {
+            return self.fixed_step_without_events(sys, h);
+        }
         if m != self.g.len() {
             return Err(OdeError::EventCountChanged {
                 expected: self.g.len(),
@@ -282,9 +285,6 @@ impl<const N: usize> Stepper<N> {
         self.derivative_or_eval(sys);
         if !all_finite(self.f.as_slice()) {
             return Err(OdeError::NonFinite { t: self.t });
-        }
-        if m == 0 && matches!(self.options.control, StepControl::Fixed) {
-            return self.fixed_step_without_events(sys, h);
         }
         let start = Start {
             t: self.t,
@@ -317,7 +317,9 @@ impl<const N: usize> Stepper<N> {
     }
 
     /// The hot path of a fixed step with no event functions: no copies of
-    /// the start point, no event bookkeeping.
+    /// the start point, no event bookkeeping. The derivative at the start is not
+    /// checked apart: a non-finite f makes y1 non-finite (h is finite and > 0),
+    /// which is checked.
     #[inline]
     fn fixed_step_without_events<S: System<N>>(
         &mut self,
@@ -328,6 +330,7 @@ impl<const N: usize> Stepper<N> {
         if t1 <= self.t {
             return Err(OdeError::StepTooSmall { t: self.t, h });
         }
+        self.derivative_or_eval(sys);
         self.stats.rhs_calls += 3;
         let (y1, q1) = match self.options.form {
             GillForm::Butcher => (
