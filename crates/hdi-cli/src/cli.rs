@@ -31,6 +31,7 @@ Examples:
   hdi simulate --config run.toml --set surface.rms=1.5e-9 --out out-rms15/
   hdi simulate --set surface.lambda_star=4 --set solver.policy=adaptive --out out-l4/
   hdi surface --set surface.lambda_star=80 --out disk80/
+  hdi simulate --preset calibrated --set solver.policy=adaptive --out cal/
   hdi study --config studies/fig8.toml --out out/fig8/";
 
 /// The `hdi` command.
@@ -100,6 +101,10 @@ pub struct StudyArgs {
     /// The study config: a [design] table and model tables.
     #[arg(short, long, value_name = "FILE", required = true)]
     pub config: Option<PathBuf>,
+    /// The model parameter set every run starts from; the config's tables and --set
+    /// come on top.
+    #[arg(long, value_enum, default_value_t = Preset::Baseline)]
+    pub preset: Preset,
     /// Set one model parameter by its dotted key, in SI units, for every run.
     #[arg(short, long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
@@ -144,9 +149,41 @@ fn stem(path: Option<&std::path::Path>) -> String {
         .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
 }
 
-/// Where the parameters come from: a config file and `--set` overrides.
+/// A named parameter set to start from, before the config file and `--set`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Preset {
+    /// The paper's baseline (model.md §10): `Params::paper_baseline()`.
+    #[default]
+    Baseline,
+    /// The calibration of docs/reproduction.md: a 0.1 mg slider, contact damping ratio
+    /// 0.05, friction 0.1 (`Params::paper_calibrated()`).
+    Calibrated,
+}
+
+impl Preset {
+    /// The `--set` arguments that make this preset from the baseline.
+    #[must_use]
+    pub fn sets(self) -> Vec<String> {
+        match self {
+            Preset::Baseline => Vec::new(),
+            Preset::Calibrated => config::sets_from_baseline(&Params::paper_calibrated()),
+        }
+    }
+}
+
+/// The `--set` arguments of a preset followed by the user's.
+fn with_preset(preset: Preset, sets: &[String]) -> Vec<String> {
+    let mut all = preset.sets();
+    all.extend_from_slice(sets);
+    all
+}
+
+/// Where the parameters come from: a preset, a config file and `--set` overrides.
 #[derive(Debug, Clone, Args)]
 pub struct ParamArgs {
+    /// The parameter set to start from; the config file and --set come on top.
+    #[arg(long, value_enum, default_value_t = Preset::Baseline)]
+    pub preset: Preset,
     /// A TOML config file (SI units); keys it leaves out keep their baseline values.
     #[arg(short, long, value_name = "FILE")]
     pub config: Option<PathBuf>,
@@ -163,7 +200,7 @@ impl ParamArgs {
     /// # Errors
     /// As [`config::load`].
     pub fn load(&self) -> Result<Params, CliError> {
-        config::load(self.config.as_deref(), &self.set)
+        config::load(self.config.as_deref(), &with_preset(self.preset, &self.set))
     }
 }
 
@@ -266,7 +303,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let (Some(config), Some(out)) = (a.config.as_deref(), a.out.as_deref()) else {
                     unreachable!("clap requires --config and --out");
                 };
-                let cfg = crate::study::load(config, &a.set)?;
+                let cfg = crate::study::load(config, &with_preset(a.preset, &a.set))?;
                 let r = crate::study::study(
                     &cfg,
                     &stem(Some(config)),

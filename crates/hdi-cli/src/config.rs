@@ -78,6 +78,33 @@ pub fn load_except(
     Ok(params)
 }
 
+/// `--set KEY=VALUE` arguments that turn the baseline into `params`: one for each key
+/// whose value differs, in the order of the TOML tables. A preset (such as
+/// [`Params::paper_calibrated`]) is applied this way, so its values cannot drift from
+/// the library's.
+#[must_use]
+pub fn sets_from_baseline(params: &Params) -> Vec<String> {
+    let base = baseline_table();
+    let Ok(other) = toml::Table::try_from(params) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (section, value) in &other {
+        let (Some(inner), Some(base_inner)) = (
+            value.as_table(),
+            base.get(section).and_then(toml::Value::as_table),
+        ) else {
+            continue;
+        };
+        for (key, v) in inner {
+            if base_inner.get(key) != Some(v) {
+                out.push(format!("{section}.{key}={v}"));
+            }
+        }
+    }
+    out
+}
+
 /// The baseline as a TOML table.
 fn baseline_table() -> toml::Table {
     toml::Table::try_from(Params::paper_baseline()).expect("Params serialises to a TOML table")
@@ -364,6 +391,14 @@ mod tests {
 
     fn sets(args: &[&str]) -> Vec<String> {
         args.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    #[test]
+    fn the_calibrated_preset_as_sets_gives_the_calibrated_params() {
+        let sets = sets_from_baseline(&Params::paper_calibrated());
+        assert_eq!(sets.len(), 3, "{sets:?}");
+        assert_eq!(load(None, &sets).unwrap(), Params::paper_calibrated());
+        assert!(sets_from_baseline(&Params::paper_baseline()).is_empty());
     }
 
     #[test]

@@ -395,3 +395,23 @@ fn help_has_an_example() {
         "{text}"
     );
 }
+
+#[test]
+fn the_calibrated_preset_prints_the_calibrated_parameters() {
+    let o = hdi(&["params", "--preset", "calibrated"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back: Params = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
+    assert_eq!(back, Params::paper_calibrated());
+    // --set comes on top of the preset (bit-exact: the values read back exactly).
+    let o = hdi(&[
+        "params",
+        "--preset",
+        "calibrated",
+        "--set",
+        "contact.friction=0.2",
+    ]);
+    let back: Params = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
+    let mut want = Params::paper_calibrated();
+    want.contact.friction = 0.2;
+    assert_eq!(back, want);
+}

@@ -606,6 +606,7 @@ impl<'a> Runner<'a> {
                 }
                 _ => None,
             },
+            params: self.params.clone(),
         };
         Ok(Run {
             summary,

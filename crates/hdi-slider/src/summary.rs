@@ -2,6 +2,8 @@
 
 use hdi_forces::Regime;
 
+use crate::params::Params;
+
 /// Index of a regime in per-regime arrays: flying, diving, contacting, jumping.
 #[must_use]
 pub fn regime_index(r: Regime) -> usize {
@@ -147,6 +149,8 @@ pub struct Summary {
     pub seed: u64,
     /// Grid size (n_x, n_y) of the disk, when it is a grid.
     pub grid: Option<(usize, usize)>,
+    /// The parameters the run ran with.
+    pub params: Params,
 }
 
 /// One regime change of one pad.
