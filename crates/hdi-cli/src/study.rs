@@ -144,7 +144,16 @@ fn outputs(
             (Response::ContactPressure, "_pressure"),
         ] {
             let path = out.join(format!("{stem}{suffix}.svg"));
-            let title = format!("{}: {} against {}", stem, response.name(), factor.name());
+            let what = match response {
+                Response::Z1max => "maximum bouncing height of pad 1",
+                Response::ContactPressure => "maximum contact pressure of pad 1",
+            };
+            let lines = by.map_or_else(String::new, |b| format!(", one line per {}", b.symbol()));
+            let title = format!(
+                "{stem}: {what} against {} ({}){lines}",
+                factor.description().to_lowercase(),
+                factor.symbol()
+            );
             plot_one_factor(
                 &path,
                 records,
