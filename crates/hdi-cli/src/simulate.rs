@@ -48,14 +48,16 @@ pub fn simulate(params: &Params, out: &Path, quiet: bool) -> Result<(Run, Summar
     Ok((run, summary))
 }
 
-/// An error of building the run: bad input (exit 2) for a height file that cannot be
-/// read, a failure of the run (exit 1) otherwise.
-fn setup_error(params: &Params, e: SliderError) -> CliError {
+/// An error of building the run: bad input (exit 2) for parameters the model refuses,
+/// a height file that cannot be read or a grid too large to build; a failure of the
+/// run (exit 1) otherwise.
+pub(crate) fn setup_error(params: &Params, e: SliderError) -> CliError {
     match (&e, params.surface.kind) {
         (
             SliderError::InvalidParameter { .. }
             | SliderError::MissingField { .. }
-            | SliderError::Geometry { .. },
+            | SliderError::Geometry { .. }
+            | SliderError::GridTooLarge { .. },
             _,
         )
         | (SliderError::Surface(_), SurfaceKind::File) => CliError::Invalid {

@@ -11,16 +11,10 @@ use crate::error::CliError;
 /// analytic field (sinusoidal and flat kinds) rather than taken as it is.
 ///
 /// # Errors
-/// [`CliError::Invalid`] for a height file that cannot be read, [`CliError::Run`] for a
-/// surface that cannot be generated.
+/// [`CliError::Invalid`] for a height file that cannot be read or a grid too large to
+/// build, [`CliError::Run`] for a surface that cannot be generated.
 pub fn disk_grid(params: &Params) -> Result<(Surface, Option<String>), CliError> {
-    let disk = build_disk(params).map_err(|e| match params.surface.kind {
-        SurfaceKind::File => CliError::Invalid {
-            origin: None,
-            source: e,
-        },
-        _ => CliError::Run(e),
-    })?;
+    let disk = build_disk(params).map_err(|e| crate::simulate::setup_error(params, e))?;
     let f = &params.surface;
     let (mut nx, mut ny) = grid_size(params);
     match disk {

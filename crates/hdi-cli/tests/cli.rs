@@ -415,3 +415,21 @@ fn the_calibrated_preset_prints_the_calibrated_parameters() {
     want.contact.friction = 0.2;
     assert_eq!(back, want);
 }
+
+#[test]
+fn a_run_whose_disk_cannot_fit_in_memory_exits_2_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("big");
+    // 1 s at 10 m/s is 10 m of track: a 5e6 × 500 grid, past the 2^28-node limit.
+    let o = hdi(&[
+        "simulate",
+        "--quiet",
+        "--set",
+        "solver.duration=1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("solver.duration"), "{}", stderr(&o));
+    assert!(!out.join("summary.json").exists());
+}

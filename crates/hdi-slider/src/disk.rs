@@ -72,6 +72,10 @@ pub fn grid_size(params: &Params) -> (usize, usize) {
     (nx, ny)
 }
 
+/// The largest random grid [`build_disk`] generates: 2^28 nodes, about 2 GiB for the
+/// heights and the sampler's padded copy, and more for the FFT's work arrays.
+pub const MAX_GRID_NODES: usize = 1 << 28;
+
 fn interpolation(kind: InterpolationKind) -> Interpolation {
     match kind {
         InterpolationKind::CatmullRom => Interpolation::CatmullRom,
@@ -98,6 +102,13 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
         })),
         SurfaceKind::Random => {
             let (nx, ny) = grid_size(params);
+            if nx.saturating_mul(ny) > MAX_GRID_NODES {
+                return Err(SliderError::GridTooLarge {
+                    nx,
+                    ny,
+                    max: MAX_GRID_NODES,
+                });
+            }
             let generator = MovingAverage {
                 rms: f.rms,
                 lambda_star: f.lambda_star,
@@ -132,6 +143,16 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_run_too_long_for_memory_is_refused() {
+        // 1 s at 10 m/s is 10 m of track: 5e6 cells by 500, far past 2^28 nodes.
+        let mut p = Params::paper_baseline();
+        p.solver.duration = 1.0;
+        let e = build_disk(&p).unwrap_err();
+        assert!(matches!(e, SliderError::GridTooLarge { .. }), "{e}");
+        assert!(e.to_string().contains("solver.duration"), "{e}");
+    }
 
     #[test]
     fn smooth_sizes() {

@@ -33,6 +33,19 @@ pub enum SliderError {
         /// What is wrong.
         reason: &'static str,
     },
+    /// The disk grid a run needs is too large to build.
+    #[error(
+        "the disk grid would be {nx} x {ny} nodes, more than the {max} allowed: shorten \
+         solver.duration, lower disk.velocity, or give surface.nx and surface.ny"
+    )]
+    GridTooLarge {
+        /// Columns along X.
+        nx: usize,
+        /// Rows along Y.
+        ny: usize,
+        /// The largest node count allowed.
+        max: usize,
+    },
     /// The disk surface could not be built or read.
     #[error("disk surface: {0}")]
     Surface(#[from] SurfaceError),

@@ -63,7 +63,7 @@ mod run;
 mod statics;
 mod summary;
 
-pub use disk::{Disk, build_disk, grid_size, smooth_size};
+pub use disk::{Disk, MAX_GRID_NODES, build_disk, grid_size, smooth_size};
 pub use error::SliderError;
 pub use modal::{Linearised, Mode, ModeKind};
 pub use model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
