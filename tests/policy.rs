@@ -74,7 +74,7 @@ fn fig7_short_correlation() {
 fn sinusoidal_disk() {
     // 3 nm waves of 60 µm: pad 1 leaves the film and jumps on every wave, and the
     // motion is chaotic (the paper's §VI-B): a loose tolerance lets the trajectories
-    // part after some 50 µs; the default rtol = 1e-11 follows the paper's steps.
+    // part after some 60 µs; the default rtol = 1e-11 follows the paper's steps.
     let mut p = Params::paper_baseline();
     p.surface.kind = SurfaceKind::Sinusoidal;
     p.surface.amplitude = 3e-9;
