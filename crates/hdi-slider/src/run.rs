@@ -10,7 +10,7 @@ use hdi_surface::HeightField;
 use crate::disk::{Disk, build_disk, grid_size};
 use crate::error::SliderError;
 use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
-use crate::params::{EventLocator, Params, Policy, Start, SurfaceKind};
+use crate::params::{ContactModel, EventLocator, Params, Policy, Start, SurfaceKind};
 use crate::statics::{equilibrium, solve3};
 use crate::summary::{
     EventCounts, PadSummary, Summary, Trajectory, Transition, Work, regime_index,
@@ -402,31 +402,46 @@ impl<'a> Runner<'a> {
         let hs = t1 - t0;
         let (m0, m1) = (hs * k0.gap_rate, hs * k1.gap_rate);
         win.gap(i, k1.gap, t1);
-        let [c0, c1] = hermite_stationary(k0.gap, m0, k1.gap, m1);
-        let c2 = (t0 < settle).then(|| (settle - t0) / hs);
-        for s in [c0, c1, c2].into_iter().flatten() {
-            if t0 + s * hs >= settle {
-                win.gap(i, hermite(k0.gap, m0, k1.gap, m1, s), t0 + s * hs);
+        // The Hermite basis bounds the cubic: g(s) ≤ max(g0, g1) + 4/27 (|m0| + |m1|),
+        // |g'(s)| ≤ 1.5 |g1 − g0| + |m0| + |m1| on [0, 1]. Where the bound cannot beat
+        // the window's maximum, the interior search is skipped: the same result, cheaper.
+        let wiggle = m0.abs() + m1.abs();
+        let straddles = t0 < settle;
+        if straddles || k0.gap.max(k1.gap) + 4.0 / 27.0 * wiggle > win.pads[i].max_gap {
+            let [c0, c1] = hermite_stationary(k0.gap, m0, k1.gap, m1);
+            let c2 = straddles.then(|| (settle - t0) / hs);
+            for s in [c0, c1, c2].into_iter().flatten() {
+                if t0 + s * hs >= settle {
+                    win.gap(i, hermite(k0.gap, m0, k1.gap, m1, s), t0 + s * hs);
+                }
             }
         }
+        // The step's start was the previous step's end, or an event landing whose new
+        // regime's pressure the loop counted there: only the end is new.
         let mut pmax = self.pressure(i, k1, t1);
-        if t0 >= settle {
-            pmax = pmax.max(self.pressure(i, k0, t0));
-        }
         if regime == Regime::Contacting {
             let c = self.sys.contacts()[i];
-            let [a0, a1, a2, a3] = hermite_coefficients(k0.gap, m0, k1.gap, m1);
-            for s in contact_force_stationary(k0.gap, m0, k1.gap, m1, c.stiffness, c.damping / hs)
-                .into_iter()
-                .flatten()
-            {
-                if t0 + s * hs >= settle {
-                    let k = PadKinematics {
-                        gap: a0 + s * (a1 + s * (a2 + s * a3)),
-                        gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
-                        disk: 0.0,
-                    };
-                    pmax = pmax.max(self.pressure(i, &k, t0 + s * hs));
+            let area = std::f64::consts::PI * c.contact_radius * c.contact_radius;
+            let deepest = -(k0.gap.min(k1.gap) - 4.0 / 27.0 * wiggle);
+            let fastest = (1.5 * (k1.gap - k0.gap).abs() + wiggle) / hs;
+            let bound = (c.stiffness * deepest + c.damping * fastest) / area;
+            // The bound is the linear law's; other laws always search.
+            let linear = self.params.contact.law == ContactModel::Linear;
+            if !linear || bound > win.pads[i].max_contact_pressure.max(pmax) {
+                let [a0, a1, a2, a3] = hermite_coefficients(k0.gap, m0, k1.gap, m1);
+                for s in
+                    contact_force_stationary(k0.gap, m0, k1.gap, m1, c.stiffness, c.damping / hs)
+                        .into_iter()
+                        .flatten()
+                {
+                    if t0 + s * hs >= settle {
+                        let k = PadKinematics {
+                            gap: a0 + s * (a1 + s * (a2 + s * a3)),
+                            gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
+                            disk: 0.0,
+                        };
+                        pmax = pmax.max(self.pressure(i, &k, t0 + s * hs));
+                    }
                 }
             }
         }
@@ -519,8 +534,10 @@ impl<'a> Runner<'a> {
             let kin = self.sys.kinematics(t1, &y1);
 
             // Statistics over the part of [t0, t1] inside the window.
+            // A step ending exactly at the window's start counts its end (t1 = settle),
+            // so every point of the window is some step's end or an event landing.
             let lo = t0.max(settle);
-            if t1 > lo {
+            if t1 >= settle {
                 for (i, r) in during.iter().enumerate() {
                     win.time[i][regime_index(*r)] += t1 - lo;
                 }
