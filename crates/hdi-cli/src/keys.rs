@@ -194,7 +194,12 @@ pub const KEYS: &[Key] = &[
     key(
         "contact",
         "damping_ratio",
-        "Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m/3) (model.md §7). Baseline 0.1 (chosen); study range 0.01-0.5; valid: >= 0.",
+        "Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m_c/3) (model.md §7). Baseline 0.1 (chosen); study range 0.01-0.5; valid: >= 0.",
+    ),
+    opt(
+        "contact",
+        "damping_mass",
+        "Mass m_c [kg] that the damping ratio refers to. Unset = the slider's mass (model.md §7: c_d grows as √m); set it to hold c_d fixed while the mass varies (docs/reproduction.md); valid: > 0.",
     ),
     key(
         "contact",
@@ -496,6 +501,7 @@ fn derived_value(params: &Params, key: &Key) -> String {
     match (key.section, key.name) {
         ("slider", "inertia_pitch") => format_float(params.slider.pitch_inertia()),
         ("slider", "inertia_roll") => format_float(params.slider.roll_inertia()),
+        ("contact", "damping_mass") => format_float(params.slider.mass),
         ("lubricant", "filling_angle") => {
             // model.md §6: φ₀ = √(2h/R).
             format_float((2.0 * params.lubricant.thickness / params.contact.pad_radius).sqrt())
@@ -537,6 +543,7 @@ mod tests {
         p.slider.inertia_pitch = Some(1e-12);
         p.slider.inertia_roll = Some(1e-12);
         p.lubricant.filling_angle = Some(1e-3);
+        p.contact.damping_mass = Some(1e-6);
         p.surface.path = Some("disk.npy".into());
         p.surface.nx = Some(64);
         p.surface.ny = Some(64);

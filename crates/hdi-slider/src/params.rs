@@ -184,9 +184,14 @@ pub struct ContactParams {
     pub disk_modulus: f64,
     /// Poisson's ratio of the disk ν_d [-]. Baseline 0.3 (paper); valid: (−1, 0.5].
     pub disk_poisson: f64,
-    /// Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m/3) (model.md §7). Baseline 0.1
+    /// Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m_c/3) (model.md §7). Baseline 0.1
     /// (chosen); study range 0.01–0.5; valid: >= 0.
     pub damping_ratio: f64,
+    /// Mass m_c [kg] that the damping ratio refers to in c_d = 2ζ√(k_d m_c/3). `None` =
+    /// the slider's mass (model.md §7), so that c_d grows as √m; set it to hold the
+    /// contact damping c_d fixed while the mass varies (`docs/reproduction.md`).
+    /// Valid: > 0.
+    pub damping_mass: Option<f64>,
     /// Friction coefficient μ [-]. Baseline 0.3 (chosen); valid: >= 0.
     pub friction: f64,
     /// Contact force law. Baseline: linear (the paper's).
@@ -450,6 +455,7 @@ impl Params {
                 disk_modulus: 70.4e9,
                 disk_poisson: 0.3,
                 damping_ratio: 0.1,
+                damping_mass: None,
                 friction: 0.3,
                 law: ContactModel::Linear,
             },
@@ -595,6 +601,9 @@ impl Params {
             }
         }
         non_negative("contact.damping_ratio", c.damping_ratio)?;
+        if let Some(m) = c.damping_mass {
+            positive("contact.damping_mass", m)?;
+        }
         non_negative("contact.friction", c.friction)?;
 
         positive("disk.velocity", self.disk.velocity)?;

@@ -23,7 +23,7 @@ pub struct PadContact {
     pub indentation: f64,
     /// Contact stiffness k_d = W_i/δ (secant, held constant through the run) [N/m].
     pub stiffness: f64,
-    /// Contact damping c_d = 2ζ√(k_d m/3) [N s/m].
+    /// Contact damping c_d = 2ζ√(k_d m_c/3) [N s/m].
     pub damping: f64,
 }
 
@@ -63,7 +63,8 @@ pub fn hertz(params: &Params) -> Result<Hertz, SliderError> {
 
 /// Each pad's static contact: W_i = F_i + F_m, and the Hertz quantities at W_i
 /// (model.md §7). The stiffness is the secant k_d = W/δ of the paper's eq. (10); the
-/// damping follows from the damping ratio, c_d = 2ζ√(k_d m/3).
+/// damping follows from the damping ratio, c_d = 2ζ√(k_d m_c/3), with m_c the slider's
+/// mass unless `contact.damping_mass` gives another.
 ///
 /// # Errors
 /// [`SliderError`] from the statics or the Hertz laws.
@@ -91,7 +92,7 @@ pub fn pad_contacts(params: &Params) -> Result<[PadContact; 3], SliderError> {
             damping: contact_damping(
                 params.contact.damping_ratio,
                 c.secant_stiffness,
-                params.slider.mass,
+                params.contact.damping_mass.unwrap_or(params.slider.mass),
             ),
         };
     }
@@ -253,6 +254,31 @@ mod tests {
         // θ = (δ₁ − δ₂)/(x₂ − x₁) = (1.557 − 2.078) mN / k_d / 0.75 mm ≈ −1.67e-6 rad.
         assert_relative_eq!(eq.pitch, -1.667e-6, max_relative = 3e-3);
         assert!(eq.roll.abs() < 1e-18, "roll {}", eq.roll);
+    }
+
+    #[test]
+    fn the_damping_mass_holds_c_d_while_the_mass_varies() {
+        // c_d = 2ζ√(k_d m/3) = 2 × 0.1 × √(4.168e5 × 1.6e-6 / 3) ≈ 0.0943 N s/m.
+        let mut p = Params::paper_baseline();
+        let c0 = pad_contacts(&p).unwrap()[0].damping;
+        assert_relative_eq!(
+            c0,
+            0.2 * (4.168e5_f64 * 1.6e-6 / 3.0).sqrt(),
+            max_relative = 2e-4
+        );
+        p.slider.mass = 6.4e-6;
+        // Four times the mass, twice the damping.
+        assert_relative_eq!(
+            pad_contacts(&p).unwrap()[0].damping,
+            2.0 * c0,
+            max_relative = 1e-12
+        );
+        p.contact.damping_mass = Some(1.6e-6);
+        assert_relative_eq!(
+            pad_contacts(&p).unwrap()[0].damping,
+            c0,
+            max_relative = 1e-12
+        );
     }
 
     #[test]
