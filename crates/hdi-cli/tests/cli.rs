@@ -2,7 +2,10 @@
 //! directory, how bad input is reported.
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
+use common::{hdi, stderr};
 
 use hdi_slider::Params;
 
@@ -15,17 +18,6 @@ const SHORT: [&str; 6] = [
     "--set",
     "solver.policy=adaptive",
 ];
-
-fn hdi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hdi"))
-        .args(args)
-        .output()
-        .expect("the hdi binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 fn simulate(out: &Path, extra: &[&str]) -> Output {
     let mut args = vec!["simulate", "--quiet", "--out", out.to_str().unwrap()];

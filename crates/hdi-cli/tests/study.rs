@@ -2,18 +2,9 @@
 //! merged, with the regression and plots written (issue 8).
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn hdi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hdi"))
-        .args(args)
-        .output()
-        .expect("the hdi binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod common;
+use common::{hdi, stderr};
 
 /// A one-factor design of twelve short runs (λ* × σ × two seeds, 0.2 ms each, adaptive
 /// steps); σ of 1 and 1.5 nm so that most runs bounce (0 < z1max < 10 nm) and the
