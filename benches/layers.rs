@@ -10,9 +10,9 @@ use hdi_ode::{AdaptiveOptions, StepControl, StepOutcome, Stepper, StepperOptions
 use hdi_slider::{Disk, Params, State, Tripad, build_disk, initial_state};
 use hdi_surface::{Acf, HeightField, MovingAverage};
 
-/// Grid spacing of the paper Δx = Δy [m] (paper §VI).
+/// Grid spacing of the paper Δx = Δy \[m\] (paper §VI).
 const DX: f64 = 2e-6;
-/// Disk velocity V [m/s] of the baseline (model.md §10): the sample walk's speed.
+/// Disk velocity V \[m/s\] of the baseline (model.md §10): the sample walk's speed.
 const V: f64 = 10.0;
 
 /// The baseline random disk (λ* = 10, 4800 × 500 for 0.8 ms) and its parameters.

@@ -4,7 +4,7 @@
 
 use hdi_slider::{Params, Policy, Simulation, SurfaceKind};
 
-/// z1max [m] with the paper's three steps (1e-9, 1e-10, 2e-12 s) scaled by `scale`.
+/// z1max \[m\] with the paper's three steps (1e-9, 1e-10, 2e-12 s) scaled by `scale`.
 fn z1max(scale: f64) -> f64 {
     let mut p = Params::paper_baseline();
     // 1.2 nm waves of 100 µm at 10 m/s (100 kHz, between the pitch and bounce modes):

@@ -8,7 +8,7 @@
 
 use hdi_slider::{Params, Policy, Simulation};
 
-/// z1max [m] of the baseline with the given λ* and seed, over the full 0.8 ms run.
+/// z1max \[m\] of the baseline with the given λ* and seed, over the full 0.8 ms run.
 fn z1max(lambda_star: f64, seed: u64) -> f64 {
     let mut p = Params::paper_baseline();
     p.surface.lambda_star = lambda_star;

@@ -46,6 +46,10 @@
 //!   of pad 1 against time, which `trajectory.svg` draws).
 //! - The project's `model.md` §9 (the outputs of a run) and §10 (the baseline).
 
+// The command's help texts come from these doc comments (clap), where an escaped bracket
+// would print as typed.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 mod atomic;
 mod cli;
 mod config;

@@ -12,17 +12,17 @@ pub enum ContactLaw {
     /// The paper's spring–damper, `F_c = k_d δ + c_d δ̇` (eq. 7). The damper term jumps
     /// in at touch-down by `c_d δ̇`.
     Linear {
-        /// Contact stiffness k_d [N/m]; finite and > 0 (the Hertz secant at the static load).
+        /// Contact stiffness k_d \[N/m\]; finite and > 0 (the Hertz secant at the static load).
         stiffness: f64,
-        /// Contact damping c_d [N s/m]; finite and ≥ 0 (see [`contact_damping`]).
+        /// Contact damping c_d \[N s/m\]; finite and ≥ 0 (see [`contact_damping`]).
         damping: f64,
     },
     /// Hunt & Crossley (1975) with a linear spring, `F_c = k δ (1 + α δ̇)`: the damping
     /// vanishes with δ, so the force is continuous at touch-down.
     HuntCrossley {
-        /// Contact stiffness k [N/m]; finite and > 0.
+        /// Contact stiffness k \[N/m\]; finite and > 0.
         stiffness: f64,
-        /// Hunt–Crossley damping factor α [s/m]; finite and ≥ 0. `α = c_d/(k δ_s)` matches
+        /// Hunt–Crossley damping factor α \[s/m\]; finite and ≥ 0. `α = c_d/(k δ_s)` matches
         /// the linear law's damping at the static indentation δ_s
         /// ([`ContactLaw::hunt_crossley_matching`]).
         damping: f64,
@@ -32,15 +32,15 @@ pub enum ContactLaw {
     HertzHuntCrossley {
         /// The Hertz sphere-on-flat contact of the pad.
         hertz: Hertz,
-        /// Hunt–Crossley damping factor α [s/m]; finite and ≥ 0.
+        /// Hunt–Crossley damping factor α \[s/m\]; finite and ≥ 0.
         damping: f64,
     },
 }
 
 impl ContactLaw {
     /// A linear-spring Hunt–Crossley law whose damping equals the linear law's c_d at
-    /// the static indentation δ_s [m]: `α = c_d/(k δ_s)`, with stiffness k [N/m] and
-    /// damping c_d [N s/m].
+    /// the static indentation δ_s \[m\]: `α = c_d/(k δ_s)`, with stiffness k \[N/m\] and
+    /// damping c_d \[N s/m\].
     ///
     /// # Errors
     /// [`ForcesError::OutOfRange`] unless k, δ_s > 0 and c_d ≥ 0, all finite.
@@ -80,7 +80,7 @@ impl ContactLaw {
         Ok(())
     }
 
-    /// Normal contact force F_c [N] at indentation δ [m] and its rate δ̇ [m/s], clamped
+    /// Normal contact force F_c \[N\] at indentation δ \[m\] and its rate δ̇ \[m/s\], clamped
     /// to `F_c ≥ 0` (NaN gives 0).
     ///
     /// Outside contact (`δ < 0`) the laws are extended as written (then clamped), so an
@@ -101,7 +101,7 @@ impl ContactLaw {
         f.max(0.0)
     }
 
-    /// Indentation δ [m] at which the law carries a static load W [N] (δ̇ = 0); 0 for W ≤ 0.
+    /// Indentation δ \[m\] at which the law carries a static load W \[N\] (δ̇ = 0); 0 for W ≤ 0.
     #[inline]
     #[must_use]
     pub fn static_indentation(&self, w: f64) -> f64 {
@@ -115,8 +115,8 @@ impl ContactLaw {
     }
 }
 
-/// Contact damping c_d = 2ζ√(k_d m/3) [N s/m] from the damping ratio ζ [-], the contact
-/// stiffness k_d [N/m] and the slider mass m [kg] (model.md §7: each pad carries a third
+/// Contact damping c_d = 2ζ√(k_d m/3) \[N s/m\] from the damping ratio ζ \[-\], the contact
+/// stiffness k_d \[N/m\] and the slider mass m \[kg\] (model.md §7: each pad carries a third
 /// of the mass in the bounce mode).
 ///
 /// A pure law: no validation (see [`contact_damping_checked`]); negative arguments give

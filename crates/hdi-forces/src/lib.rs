@@ -45,7 +45,7 @@
 //! - SI units on plain `f64`: m, s, N, J/m², rad.
 //! - Forces act on the pad, in the slider body frame of model.md §1: `z` up, away
 //!   from the disk, `x` toward the leading edge. A meniscus pulls down (`F_z < 0`).
-//! - Gap `g = z_p − z_d` [m]: the pad bottom's height above the local disk surface;
+//! - Gap `g = z_p − z_d` \[m\]: the pad bottom's height above the local disk surface;
 //!   negative is indentation `δ = −g`. Separation from the film `d = g − h`.
 //! - Boundary sides (model.md §9): `g = 0` is contacting, `g = h` is diving,
 //!   `d = d_r` is still jumping (a bridge ruptures when `g − h − d_r > 0`).
@@ -66,10 +66,6 @@
 //!   138–147: the rupture distance `(1 + θ_c/2) V^{1/3}`.
 //! - K. H. Hunt, F. R. E. Crossley, "Coefficient of restitution interpreted as
 //!   damping in vibroimpact", J. Appl. Mech. 42 (1975) 440–445.
-
-// Units are written `[N]`, `[m]`, `[s]` in docs (style.md), which rustdoc would take
-// for broken intra-doc links.
-#![allow(rustdoc::broken_intra_doc_links)]
 
 mod contact;
 mod error;

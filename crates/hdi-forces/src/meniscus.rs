@@ -28,21 +28,21 @@ pub enum RuptureCriterion {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Meniscus {
-    /// Pad radius of curvature R [m]; finite and > 0.
+    /// Pad radius of curvature R \[m\]; finite and > 0.
     pub radius: f64,
-    /// Surface energy of the lubricant γ [J/m²]; finite and ≥ 0.
+    /// Surface energy of the lubricant γ \[J/m²\]; finite and ≥ 0.
     pub surface_energy: f64,
-    /// Contact angle θ_c [rad]; in [0, π).
+    /// Contact angle θ_c \[rad\]; in [0, π).
     pub contact_angle: f64,
-    /// Lubricant film thickness h [m]; finite and > 0.
+    /// Lubricant film thickness h \[m\]; finite and > 0.
     pub film_thickness: f64,
-    /// Filling angle of the bridge at `d = 0`, φ₀ [rad]; in (0, π/2]. Default √(2h/R).
+    /// Filling angle of the bridge at `d = 0`, φ₀ \[rad\]; in (0, π/2]. Default √(2h/R).
     pub filling_angle: f64,
 }
 
 impl Meniscus {
-    /// A validated bridge of pad radius R [m], surface energy γ [J/m²], contact angle
-    /// θ_c [rad] and film thickness h [m], with the default filling angle
+    /// A validated bridge of pad radius R \[m\], surface energy γ \[J/m²\], contact angle
+    /// θ_c \[rad\] and film thickness h \[m\], with the default filling angle
     /// `φ₀ = √(2h/R)` (the liquid of the pad cap immersed in the film, `V_b = π R h²`).
     ///
     /// # Errors
@@ -78,7 +78,7 @@ impl Meniscus {
         Ok(m)
     }
 
-    /// The same bridge with filling angle φ₀ [rad] instead of the default.
+    /// The same bridge with filling angle φ₀ \[rad\] instead of the default.
     ///
     /// # Errors
     /// [`ForcesError::OutOfRange`] unless φ₀ is in (0, π/2].
@@ -118,14 +118,14 @@ impl Meniscus {
         Ok(())
     }
 
-    /// Force of a full bridge, F_m = 2πRγ(1 + cos θ_c) [N] (paper eq. 6).
+    /// Force of a full bridge, F_m = 2πRγ(1 + cos θ_c) \[N\] (paper eq. 6).
     #[inline]
     #[must_use]
     pub fn full_force(&self) -> f64 {
         2.0 * PI * self.radius * self.surface_energy * (1.0 + self.contact_angle.cos())
     }
 
-    /// Volume of the bridge V_b = π R³ φ₀⁴ / 4 [m³] (model.md §6; π R h² by default).
+    /// Volume of the bridge V_b = π R³ φ₀⁴ / 4 \[m³\] (model.md §6; π R h² by default).
     #[inline]
     #[must_use]
     pub fn volume(&self) -> f64 {
@@ -134,15 +134,15 @@ impl Meniscus {
         PI * r * r * r * p2 * p2 / 4.0
     }
 
-    /// The length s = R φ₀²/2 = √(V_b/(πR)) [m] of the decay law (h by default).
+    /// The length s = R φ₀²/2 = √(V_b/(πR)) \[m\] of the decay law (h by default).
     #[inline]
     #[must_use]
     pub fn decay_length(&self) -> f64 {
         0.5 * self.radius * self.filling_angle * self.filling_angle
     }
 
-    /// Decay factor G(d) = 1 − 2d/√(4d² + R²φ₀⁴) [-] of the bridge force at separation
-    /// d [m] from the film (paper eq. 9): `F = F_m G(d)`.
+    /// Decay factor G(d) = 1 − 2d/√(4d² + R²φ₀⁴) \[-\] of the bridge force at separation
+    /// d \[m\] from the film (paper eq. 9): `F = F_m G(d)`.
     ///
     /// Computed as `s²/(q(q + d))`, `q = √(d² + s²)`, which is the same number without
     /// the cancellation of `1 − d/q` at large `d`. `G(0) = 1`, `G` decreases to 0.
@@ -156,7 +156,7 @@ impl Meniscus {
         s * s / (q * (q + d))
     }
 
-    /// Radius x [m] of the bridge's contact line on the film at separation d [m]:
+    /// Radius x \[m\] of the bridge's contact line on the film at separation d \[m\]:
     /// `x² = 2R(√(d² + s²) − d)` (volume conservation, model.md §6). `d ≤ 0` counts as 0.
     #[inline]
     #[must_use]
@@ -168,8 +168,8 @@ impl Meniscus {
         (2.0 * self.radius * s * s / (q + d)).sqrt()
     }
 
-    /// Height H [m] of the bridge at its contact line, `H = d + x²/(2R) = √(d² + s²)`,
-    /// at separation d [m] (model.md §6). `d ≤ 0` counts as 0.
+    /// Height H \[m\] of the bridge at its contact line, `H = d + x²/(2R) = √(d² + s²)`,
+    /// at separation d \[m\] (model.md §6). `d ≤ 0` counts as 0.
     #[inline]
     #[must_use]
     pub fn contact_line_gap(&self, d: f64) -> f64 {
@@ -178,7 +178,7 @@ impl Meniscus {
         (d * d + s * s).sqrt()
     }
 
-    /// Neck radius r_n [m] of the toroidal meniscus at separation d [m]:
+    /// Neck radius r_n \[m\] of the toroidal meniscus at separation d \[m\]:
     /// `r_n = x − r₁(1 − sin θ_c)`, meridian radius `r₁ = H/(1 + cos θ_c)` (model.md §6).
     /// Decreases with `d`; negative past the rupture distance.
     #[inline]
@@ -189,7 +189,7 @@ impl Meniscus {
         self.contact_line_radius(d) - r1 * (1.0 - t.sin())
     }
 
-    /// Rupture distance d_r [m]: the separation from the film at which the bridge breaks.
+    /// Rupture distance d_r \[m\]: the separation from the film at which the bridge breaks.
     ///
     /// [`RuptureCriterion::Neck`]: the root of `r_n(d) = 0`, bracketed and bisected to
     /// 1e-12 relative (r_n decreases strictly; near the asymptote `(4 s² R)^{1/3}` for

@@ -11,7 +11,7 @@ use crate::tilt::Tilt;
 pub struct PadState {
     /// Whether the pad's meniscus bridge is intact.
     pub bridge: bool,
-    /// Time t₀ [s] at which the pad last left the film with its bridge (for
+    /// Time t₀ \[s\] at which the pad last left the film with its bridge (for
     /// [`Tilt::ConvectedFoot`]); set by [`PadLaw::update`].
     pub left_film_at: f64,
     /// Regime at the last [`PadLaw::update`] (or at the start): the memory that tells
@@ -31,16 +31,16 @@ impl Default for PadState {
     }
 }
 
-/// The force on one pad [N], in the slider's body frame (model.md §1).
+/// The force on one pad \[N\], in the slider's body frame (model.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PadForce {
-    /// F_x [N], along the slider (toward the leading edge).
+    /// F_x \[N\], along the slider (toward the leading edge).
     pub x: f64,
-    /// F_y [N], across the slider.
+    /// F_y \[N\], across the slider.
     pub y: f64,
-    /// F_z [N], up (away from the disk).
+    /// F_z \[N\], up (away from the disk).
     pub z: f64,
-    /// Clamped normal contact force F_c ≥ 0 [N] (zero out of contact): the numerator of
+    /// Clamped normal contact force F_c ≥ 0 \[N\] (zero out of contact): the numerator of
     /// the contact pressure p_c = F_c/(π a_H²) (paper eq. 12).
     pub contact: f64,
 }
@@ -79,7 +79,7 @@ pub struct PadLaw {
 
 impl PadLaw {
     /// A validated pad law: the bridge, the contact law, the friction coefficient
-    /// μ [-], the seek angle κ = atan2(U, V) [rad], the bridge tilt and the rupture
+    /// μ \[-\], the seek angle κ = atan2(U, V) \[rad\], the bridge tilt and the rupture
     /// criterion. Computes the rupture distance d_r once.
     ///
     /// # Errors
@@ -135,13 +135,13 @@ impl PadLaw {
         &self.contact
     }
 
-    /// Friction coefficient μ [-].
+    /// Friction coefficient μ \[-\].
     #[must_use]
     pub fn friction(&self) -> f64 {
         self.friction
     }
 
-    /// Seek angle κ [rad].
+    /// Seek angle κ \[rad\].
     #[must_use]
     pub fn kappa(&self) -> f64 {
         self.kappa
@@ -159,25 +159,25 @@ impl PadLaw {
         self.criterion
     }
 
-    /// Full meniscus force F_m = 2πRγ(1 + cos θ_c) [N].
+    /// Full meniscus force F_m = 2πRγ(1 + cos θ_c) \[N\].
     #[must_use]
     pub fn full_force(&self) -> f64 {
         self.full_force
     }
 
-    /// Lubricant film thickness h [m].
+    /// Lubricant film thickness h \[m\].
     #[must_use]
     pub fn film_thickness(&self) -> f64 {
         self.meniscus.film_thickness
     }
 
-    /// Rupture distance d_r [m] (computed once by [`PadLaw::new`]).
+    /// Rupture distance d_r \[m\] (computed once by [`PadLaw::new`]).
     #[must_use]
     pub fn rupture_distance(&self) -> f64 {
         self.rupture_distance
     }
 
-    /// A pad's state at the start of a run with gap g [m]: a bridge iff `g ≤ h`
+    /// A pad's state at the start of a run with gap g \[m\]: a bridge iff `g ≤ h`
     /// (model.md §9), regime from the gap, t₀ = 0.
     #[must_use]
     pub fn initial_state(&self, gap: f64) -> PadState {
@@ -189,14 +189,14 @@ impl PadLaw {
         }
     }
 
-    /// The regime at gap g [m] with the state's bridge flag ([`regime`]).
+    /// The regime at gap g \[m\] with the state's bridge flag ([`regime`]).
     #[inline]
     #[must_use]
     pub fn regime(&self, gap: f64, state: &PadState) -> Regime {
         regime(gap, self.meniscus.film_thickness, state.bridge)
     }
 
-    /// Force on the pad for gap g [m], its rate ġ [m/s], the state, and time t [s] (for
+    /// Force on the pad for gap g \[m\], its rate ġ \[m/s\], the state, and time t \[s\] (for
     /// the tilt), in the regime that the gap and the bridge flag give ([`PadLaw::regime`]).
     ///
     /// Pure; never panics; finite for finite arguments (a NaN gap counts as flying).
@@ -215,7 +215,7 @@ impl PadLaw {
     }
 
     /// Force on the pad with the law of `regime`, whatever side of its boundaries the
-    /// gap g [m] is on; ġ [m/s], t [s] as in [`PadLaw::force`].
+    /// gap g \[m\] is on; ġ \[m/s\], t \[s\] as in [`PadLaw::force`].
     ///
     /// Each law is extended smoothly past its own boundaries: diving is constant,
     /// contacting keeps `F_c = max(0, law(−g, −ġ))`, jumping takes `G(d ≤ 0) = 1` and
@@ -268,7 +268,7 @@ impl PadLaw {
         }
     }
 
-    /// The three switching functions at gap g [m] (model.md §8):
+    /// The three switching functions at gap g \[m\] (model.md §8):
     /// `[g − h, g, g − h − d_r]`, each with sides `> 0` and `≤ 0`.
     ///
     /// The rupture function is live only while the bridge is intact; without a bridge
@@ -287,7 +287,7 @@ impl PadLaw {
         [gap - h, gap, rupture]
     }
 
-    /// Applies the discrete transitions at a landed event at gap g [m], time t [s], and
+    /// Applies the discrete transitions at a landed event at gap g \[m\], time t \[s\], and
     /// says what happened.
     ///
     /// A bridge forms when `g ≤ h` and ruptures when `g − h − d_r > 0`; the regime is
@@ -311,8 +311,8 @@ impl PadLaw {
         Transition::between(old, new)
     }
 
-    /// Gap g [m] at which the pad, at rest on a flat disk, pushes up with force
-    /// W_pad [N] (its share of the load): `F_c − F_m = W_pad`, so `δ` is the contact
+    /// Gap g \[m\] at which the pad, at rest on a flat disk, pushes up with force
+    /// W_pad \[N\] (its share of the load): `F_c − F_m = W_pad`, so `δ` is the contact
     /// law's static indentation at `W_pad + F_m` and `g = −δ`. With the Hertz secant
     /// stiffness at that load this is the Hertz indentation (model.md §7).
     #[must_use]

@@ -22,7 +22,7 @@ impl Regime {
     }
 }
 
-/// The regime of a pad at gap g [m] over a film of thickness h [m], given whether its
+/// The regime of a pad at gap g \[m\] over a film of thickness h \[m\], given whether its
 /// bridge is intact.
 ///
 /// The sides follow model.md §9 (a switching function's sides are `> 0` and `≤ 0`):

@@ -16,14 +16,14 @@ pub enum Tilt {
     /// not when it comes back (`d → 0` at `t > t₀` gives ξ → π/2, so `F_z → 0` just
     /// above the film against `−F_m` in it): a documented jump of this option.
     ConvectedFoot {
-        /// Speed of the disk under the pad, v = √(V² + U²) [m/s]; finite and ≥ 0.
+        /// Speed of the disk under the pad, v = √(V² + U²) \[m/s\]; finite and ≥ 0.
         speed: f64,
     },
 }
 
 impl Tilt {
-    /// (sin ξ, cos ξ) at separation d [m] from the film and time since the pad left
-    /// it, `elapsed = t − t₀` [s] (negative counts as 0).
+    /// (sin ξ, cos ξ) at separation d \[m\] from the film and time since the pad left
+    /// it, `elapsed = t − t₀` \[s\] (negative counts as 0).
     ///
     /// Vertical gives (0, 1). The convected foot gives `(a, d)/√(a² + d²)` with
     /// `a = v·elapsed`, and (0, 1) when both vanish.

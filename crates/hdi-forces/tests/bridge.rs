@@ -12,7 +12,7 @@ fn baseline() -> Meniscus {
     Meniscus::new(5e-3, 25e-3, 0.0, 2e-9).unwrap()
 }
 
-/// Laplace-pressure force [N] of a bridge of volume V_b at separation d, derived
+/// Laplace-pressure force \[N\] of a bridge of volume V_b at separation d, derived
 /// from scratch: the liquid between the paraboloid pad `z = d + r²/(2R)` and the
 /// film fills a disc of radius x with `V(x) = π x² d + π x⁴/(4R)`; solve V(x) = V_b
 /// by bisection, then `F = π x² γ(1 + cos θ_c)/H` with `H = d + x²/(2R)`.

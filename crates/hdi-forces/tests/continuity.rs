@@ -10,7 +10,7 @@ use common::close;
 use hdi_forces::{ContactLaw, PadForce, PadLaw, Regime, Transition};
 use proptest::prelude::*;
 
-/// Largest component difference, |F_a − F_b|_∞ [N].
+/// Largest component difference, |F_a − F_b|_∞ \[N\].
 fn diff(a: PadForce, b: PadForce) -> f64 {
     (a.x - b.x)
         .abs()

@@ -24,7 +24,7 @@ fn legal(a: Regime, b: Regime) -> bool {
         )
 }
 
-/// A gap path through random waypoints in [−3h, h + 1.5 d_r], walked in steps of
+/// A gap path through random waypoints in \[−3h, h + 1.5 d_r\], walked in steps of
 /// at most 0.9 h, so that no step jumps over the film (a continuous path sampled
 /// finely enough).
 fn path(law: &PadLaw, waypoints: &[f64]) -> Vec<f64> {

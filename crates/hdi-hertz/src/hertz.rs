@@ -15,33 +15,33 @@ use crate::material::{Material, reduced_modulus};
 /// [`Hertz::at_load`] validates its load and evaluates everything at once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hertz {
-    /// Reduced modulus E* [Pa]; finite and > 0.
+    /// Reduced modulus E* \[Pa\]; finite and > 0.
     pub reduced_modulus: f64,
-    /// Radius of curvature of the sphere R [m]; finite and > 0.
+    /// Radius of curvature of the sphere R \[m\]; finite and > 0.
     pub radius: f64,
 }
 
 /// Everything about one Hertz contact at a given normal load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HertzContact {
-    /// Normal load W [N].
+    /// Normal load W \[N\].
     pub load: f64,
-    /// Radius of the contact circle a_H = (3WR/(4E*))^{1/3} [m].
+    /// Radius of the contact circle a_H = (3WR/(4E*))^{1/3} \[m\].
     pub contact_radius: f64,
-    /// Indentation (approach of distant points) δ = a_H²/R [m].
+    /// Indentation (approach of distant points) δ = a_H²/R \[m\].
     pub indentation: f64,
-    /// Secant stiffness k_d = W/δ = (4E*/3)^{2/3} (RW)^{1/3} [N/m] (paper eq. 10).
+    /// Secant stiffness k_d = W/δ = (4E*/3)^{2/3} (RW)^{1/3} \[N/m\] (paper eq. 10).
     pub secant_stiffness: f64,
-    /// Tangent stiffness dW/dδ = 2E* a_H = (3/2) k_d [N/m].
+    /// Tangent stiffness dW/dδ = 2E* a_H = (3/2) k_d \[N/m\].
     pub tangent_stiffness: f64,
-    /// Mean pressure p_m = W/(π a_H²) [Pa] (paper eq. 12 at the static load).
+    /// Mean pressure p_m = W/(π a_H²) \[Pa\] (paper eq. 12 at the static load).
     pub mean_pressure: f64,
-    /// Peak (central) pressure p_0 = 3W/(2π a_H²) = (3/2) p_m [Pa].
+    /// Peak (central) pressure p_0 = 3W/(2π a_H²) = (3/2) p_m \[Pa\].
     pub peak_pressure: f64,
 }
 
 impl Hertz {
-    /// A validated sphere-on-flat contact of reduced modulus E* [Pa] and radius R [m].
+    /// A validated sphere-on-flat contact of reduced modulus E* \[Pa\] and radius R \[m\].
     ///
     /// # Errors
     /// [`HertzError::NotPositive`] naming `"reduced_modulus"` or `"radius"` unless the
@@ -56,7 +56,7 @@ impl Hertz {
     }
 
     /// A sphere of material `a` on a flat of material `b` (or the reverse: E* is
-    /// symmetric), radius R [m].
+    /// symmetric), radius R \[m\].
     ///
     /// # Errors
     /// As [`reduced_modulus`] and [`Hertz::new`].
@@ -82,7 +82,7 @@ impl Hertz {
         Ok(())
     }
 
-    /// Every quantity of the contact at normal load W [N].
+    /// Every quantity of the contact at normal load W \[N\].
     ///
     /// # Errors
     /// [`HertzError::NotPositive`] naming `"load"` unless `w` is finite and > 0.
@@ -107,7 +107,7 @@ impl Hertz {
         })
     }
 
-    /// Every quantity of the contact at indentation δ [m] (the load is W(δ), [`Hertz::load`]).
+    /// Every quantity of the contact at indentation δ \[m\] (the load is W(δ), [`Hertz::load`]).
     ///
     /// # Errors
     /// [`HertzError::NotPositive`] naming `"indentation"` unless `delta` is finite and > 0.
@@ -116,14 +116,14 @@ impl Hertz {
         self.at_load(self.load(delta))
     }
 
-    /// Contact radius a_H = (3WR/(4E*))^{1/3} [m] at load W [N] (Johnson eq. 4.22).
+    /// Contact radius a_H = (3WR/(4E*))^{1/3} \[m\] at load W \[N\] (Johnson eq. 4.22).
     #[inline]
     #[must_use]
     pub fn contact_radius(&self, w: f64) -> f64 {
         (0.75 * w.max(0.0) * self.radius / self.reduced_modulus).cbrt()
     }
 
-    /// Load W = 4E* a³/(3R) [N] that gives contact radius a [m]; inverse of
+    /// Load W = 4E* a³/(3R) \[N\] that gives contact radius a \[m\]; inverse of
     /// [`Hertz::contact_radius`].
     #[inline]
     #[must_use]
@@ -132,7 +132,7 @@ impl Hertz {
         4.0 * self.reduced_modulus * a * a * a / (3.0 * self.radius)
     }
 
-    /// Indentation δ = a_H²/R = (9W²/(16 R E*²))^{1/3} [m] at load W [N] (Johnson eq. 4.23).
+    /// Indentation δ = a_H²/R = (9W²/(16 R E*²))^{1/3} \[m\] at load W \[N\] (Johnson eq. 4.23).
     #[inline]
     #[must_use]
     pub fn indentation(&self, w: f64) -> f64 {
@@ -140,7 +140,7 @@ impl Hertz {
         a * a / self.radius
     }
 
-    /// Load W(δ) = (4/3) E* √R δ^{3/2} [N] at indentation δ [m]: the nonlinear Hertz law,
+    /// Load W(δ) = (4/3) E* √R δ^{3/2} \[N\] at indentation δ \[m\]: the nonlinear Hertz law,
     /// inverse of [`Hertz::indentation`].
     #[inline]
     #[must_use]
@@ -149,14 +149,14 @@ impl Hertz {
         4.0 / 3.0 * self.reduced_modulus * (self.radius * delta).sqrt() * delta
     }
 
-    /// Tangent stiffness dW/dδ = 2E* √(Rδ) [N/m] of the nonlinear law at indentation δ [m].
+    /// Tangent stiffness dW/dδ = 2E* √(Rδ) \[N/m\] of the nonlinear law at indentation δ \[m\].
     #[inline]
     #[must_use]
     pub fn tangent_stiffness_at_indentation(&self, delta: f64) -> f64 {
         2.0 * self.reduced_modulus * (self.radius * delta.max(0.0)).sqrt()
     }
 
-    /// Secant stiffness k_d = W/δ = (4E*/3)^{2/3} (RW)^{1/3} [N/m] at load W [N]
+    /// Secant stiffness k_d = W/δ = (4E*/3)^{2/3} (RW)^{1/3} \[N/m\] at load W \[N\]
     /// (paper eq. 10). Zero at W = 0.
     #[inline]
     #[must_use]
@@ -165,7 +165,7 @@ impl Hertz {
         c * c * (self.radius * w.max(0.0)).cbrt()
     }
 
-    /// Load W [N] at which the secant stiffness is k [N/m]; inverse of
+    /// Load W \[N\] at which the secant stiffness is k \[N/m\]; inverse of
     /// [`Hertz::secant_stiffness`].
     #[inline]
     #[must_use]
@@ -175,14 +175,14 @@ impl Hertz {
         s * s * s / self.radius
     }
 
-    /// Tangent stiffness dW/dδ = 2E* a_H = (3/2) k_d [N/m] at load W [N].
+    /// Tangent stiffness dW/dδ = 2E* a_H = (3/2) k_d \[N/m\] at load W \[N\].
     #[inline]
     #[must_use]
     pub fn tangent_stiffness(&self, w: f64) -> f64 {
         2.0 * self.reduced_modulus * self.contact_radius(w)
     }
 
-    /// Load W [N] at which the tangent stiffness is k [N/m]; inverse of
+    /// Load W \[N\] at which the tangent stiffness is k \[N/m\]; inverse of
     /// [`Hertz::tangent_stiffness`].
     #[inline]
     #[must_use]
@@ -190,7 +190,7 @@ impl Hertz {
         self.load_for_contact_radius(k / (2.0 * self.reduced_modulus))
     }
 
-    /// Mean pressure p_m = W/(π a_H²) = (1/π) (4E*/(3R))^{2/3} W^{1/3} [Pa] at load W [N]
+    /// Mean pressure p_m = W/(π a_H²) = (1/π) (4E*/(3R))^{2/3} W^{1/3} \[Pa\] at load W \[N\]
     /// (paper eq. 12). Zero at W = 0.
     #[inline]
     #[must_use]
@@ -198,7 +198,7 @@ impl Hertz {
         w.max(0.0).cbrt() * self.pressure_factor()
     }
 
-    /// Load W [N] at which the mean pressure is p [Pa]; inverse of [`Hertz::mean_pressure`].
+    /// Load W \[N\] at which the mean pressure is p \[Pa\]; inverse of [`Hertz::mean_pressure`].
     #[inline]
     #[must_use]
     pub fn load_for_mean_pressure(&self, p: f64) -> f64 {
@@ -206,7 +206,7 @@ impl Hertz {
         s * s * s
     }
 
-    /// Peak (central) pressure p_0 = 3W/(2π a_H²) = (3/2) p_m [Pa] at load W [N]
+    /// Peak (central) pressure p_0 = 3W/(2π a_H²) = (3/2) p_m \[Pa\] at load W \[N\]
     /// (Johnson eq. 4.24).
     #[inline]
     #[must_use]
@@ -214,14 +214,14 @@ impl Hertz {
         1.5 * self.mean_pressure(w)
     }
 
-    /// Load W [N] at which the peak pressure is p_0 [Pa]; inverse of [`Hertz::peak_pressure`].
+    /// Load W \[N\] at which the peak pressure is p_0 \[Pa\]; inverse of [`Hertz::peak_pressure`].
     #[inline]
     #[must_use]
     pub fn load_for_peak_pressure(&self, p0: f64) -> f64 {
         self.load_for_mean_pressure(p0 / 1.5)
     }
 
-    /// (1/π) (4E*/(3R))^{2/3} [Pa/N^{1/3}]: p_m = this × W^{1/3}.
+    /// (1/π) (4E*/(3R))^{2/3} \[Pa/N^{1/3}\]: p_m = this × W^{1/3}.
     #[inline]
     fn pressure_factor(&self) -> f64 {
         let c = (4.0 * self.reduced_modulus / (3.0 * self.radius)).cbrt();

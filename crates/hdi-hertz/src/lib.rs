@@ -35,8 +35,8 @@
 //!
 //! # Conventions
 //!
-//! - SI units on plain `f64`: loads W [N], lengths a, δ, R [m], moduli E, E* and
-//!   pressures [Pa], stiffnesses [N/m].
+//! - SI units on plain `f64`: loads W \[N\], lengths a, δ, R \[m\], moduli E, E* and
+//!   pressures \[Pa\], stiffnesses \[N/m\].
 //! - Loads and indentations are compressive and positive. The raw laws treat a
 //!   negative or NaN argument as zero (a contact cannot pull) and return zero
 //!   there; [`Hertz::at_load`] rejects it with a [`HertzError`].
@@ -54,10 +54,6 @@
 //!   eqs. (4.22)–(4.24): `a = (3PR/4E*)^{1/3}`, `δ = a²/R`, `p_0 = 3P/(2πa²)`.
 //! - The project's specification, `model.md` §7 (why the printed formulas are
 //!   taken as garbled).
-
-// Units are written `[Pa]`, `[N]`, `[m]` in docs (style.md), which rustdoc would
-// take for broken intra-doc links.
-#![allow(rustdoc::broken_intra_doc_links)]
 
 mod error;
 mod hertz;

@@ -5,9 +5,9 @@ use crate::error::{HertzError, positive};
 /// An isotropic, linear elastic material.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
-    /// Young's modulus E [Pa]; finite and > 0.
+    /// Young's modulus E \[Pa\]; finite and > 0.
     pub youngs_modulus: f64,
-    /// Poisson's ratio ν [-]; in (-1, 0.5].
+    /// Poisson's ratio ν \[-\]; in (-1, 0.5].
     pub poisson_ratio: f64,
 }
 
@@ -24,7 +24,7 @@ impl Material {
         poisson_ratio: 0.3,
     };
 
-    /// A validated material of Young's modulus `e` [Pa] and Poisson's ratio `nu` [-].
+    /// A validated material of Young's modulus `e` \[Pa\] and Poisson's ratio `nu` \[-\].
     ///
     /// # Errors
     /// [`HertzError::NotPositive`] unless `e` is finite and > 0;
@@ -65,7 +65,7 @@ impl Material {
         }
     }
 
-    /// Plane-strain compliance (1 − ν²)/E [1/Pa], this material's share of 1/E*.
+    /// Plane-strain compliance (1 − ν²)/E \[1/Pa\], this material's share of 1/E*.
     #[inline]
     #[must_use]
     pub fn compliance(&self) -> f64 {
@@ -73,7 +73,7 @@ impl Material {
     }
 }
 
-/// Reduced (contact) modulus E* [Pa] of two bodies: 1/E* = (1 − ν_a²)/E_a + (1 − ν_b²)/E_b
+/// Reduced (contact) modulus E* \[Pa\] of two bodies: 1/E* = (1 − ν_a²)/E_a + (1 − ν_b²)/E_b
 /// (Johnson, *Contact Mechanics*, eq. 4.3; model.md §7).
 ///
 /// AlTiC on glass gives E* = 65.40 GPa.

@@ -20,15 +20,15 @@ use crate::material::Material;
 /// Not for simulation: for comparison with [`Hertz`](crate::Hertz) only.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PrintedHertz {
-    /// Equivalent modulus E [Pa] of the paper's eq. (11), 2/E = Σ(1 − ν²)/E, i.e. E = 2E*.
+    /// Equivalent modulus E \[Pa\] of the paper's eq. (11), 2/E = Σ(1 − ν²)/E, i.e. E = 2E*.
     pub equivalent_modulus: f64,
-    /// Radius of curvature of the pad R [m].
+    /// Radius of curvature of the pad R \[m\].
     pub radius: f64,
 }
 
 impl PrintedHertz {
     /// The printed formulas for a sphere of material `a` on a flat of material `b`,
-    /// radius R [m].
+    /// radius R \[m\].
     ///
     /// # Errors
     /// Either material's [`Material::validate`] error, or [`HertzError::NotPositive`]
@@ -51,14 +51,14 @@ impl PrintedHertz {
         })
     }
 
-    /// Printed contact radius a_H = (3WR/(4E))^{1/3} / 2^{1/6} [m] at load W [N] (paper §IV).
+    /// Printed contact radius a_H = (3WR/(4E))^{1/3} / 2^{1/6} \[m\] at load W \[N\] (paper §IV).
     #[inline]
     #[must_use]
     pub fn contact_radius(&self, w: f64) -> f64 {
         (0.75 * w.max(0.0) * self.radius / self.equivalent_modulus).cbrt() / 2f64.powf(1.0 / 6.0)
     }
 
-    /// Printed indentation δ = a_H²/(2R) [m] at load W [N] (paper §IV).
+    /// Printed indentation δ = a_H²/(2R) \[m\] at load W \[N\] (paper §IV).
     #[inline]
     #[must_use]
     pub fn indentation(&self, w: f64) -> f64 {
@@ -66,7 +66,7 @@ impl PrintedHertz {
         a * a / (2.0 * self.radius)
     }
 
-    /// Printed stiffness k_d = W/δ [N/m] at load W [N] (paper eq. 10 with the printed δ);
+    /// Printed stiffness k_d = W/δ \[N/m\] at load W \[N\] (paper eq. 10 with the printed δ);
     /// zero at W = 0.
     #[inline]
     #[must_use]

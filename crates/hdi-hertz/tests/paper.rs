@@ -60,7 +60,7 @@ fn printed_formulas_give_four_times_the_stiffness() {
     assert!((k - 1.667e6).abs() < 0.0005e6, "printed k_d = {k}");
 }
 
-/// The radius [m] at which the printed formulas give the paper's 4.17e5 N/m, for a
+/// The radius \[m\] at which the printed formulas give the paper's 4.17e5 N/m, for a
 /// pad load `w(R)`; bisection (k grows with R).
 fn radius_matching_printed_value(w: impl Fn(f64) -> f64) -> f64 {
     let k = |r: f64| {

@@ -12,7 +12,7 @@ pub enum OdeError {
     /// The step `h` given to [`Stepper::step`](crate::Stepper::step) is not finite and positive.
     #[error("step h = {h} s is out of range: it must be finite and > 0")]
     InvalidStep {
-        /// The rejected step h [s].
+        /// The rejected step h \[s\].
         h: f64,
     },
     /// A tolerance (event time tolerance, `rtol`, an `atol` component) is out of range.
@@ -40,27 +40,27 @@ pub enum OdeError {
         "chattering: {count} events within {window} s, the last one of event function {index} at t = {t} s"
     )]
     Chattering {
-        /// Time of the event that tripped the guard, t [s].
+        /// Time of the event that tripped the guard, t \[s\].
         t: f64,
         /// Index of the event function that crossed last.
         index: usize,
         /// Number of events inside the window (`chatter_max_events + 1`).
         count: usize,
-        /// The guard's time window [s].
+        /// The guard's time window \[s\].
         window: f64,
     },
     /// The state, its derivative or an event value became NaN or infinite.
     #[error("non-finite state, derivative or event value in the step from t = {t} s")]
     NonFinite {
-        /// Start time of the step (or the initial time) where it happened, t [s].
+        /// Start time of the step (or the initial time) where it happened, t \[s\].
         t: f64,
     },
     /// The step would not advance time, or the error controller wants a step below `h_min`.
     #[error("step h = {h} s at t = {t} s is too small: below h_min or lost in the round-off of t")]
     StepTooSmall {
-        /// Time where the step was tried, t [s].
+        /// Time where the step was tried, t \[s\].
         t: f64,
-        /// The step that was too small, h [s].
+        /// The step that was too small, h \[s\].
         h: f64,
     },
     /// The system reports a different number of event functions than at construction.

@@ -36,7 +36,7 @@ pub const GILL_REG_B: [f64; 4] = [2.0, 1.0, 1.0, 2.0];
 /// Register-form constants C_j = (1/2, 1 − √½, 1 + √½, 1/2) (model.md §8).
 pub const GILL_REG_C: [f64; 4] = [0.5, 1.0 - FRAC_1_SQRT_2, 1.0 + FRAC_1_SQRT_2, 0.5];
 
-/// One Gill step in Butcher form from (t, y) over h [s]; returns y(t + h).
+/// One Gill step in Butcher form from (t, y) over h \[s\]; returns y(t + h).
 ///
 /// Four right-hand-side evaluations.
 ///
@@ -86,7 +86,7 @@ pub fn gill_step_with_derivative<S: System<N>, const N: usize>(
     y + k1 * GILL_B[0] + k2 * GILL_B[1] + k3 * GILL_B[2] + k4 * GILL_B[3]
 }
 
-/// One Gill step in Gill's register form from (t, y) over h [s], in place.
+/// One Gill step in Gill's register form from (t, y) over h \[s\], in place.
 ///
 /// `q` carries the round-off from step to step; start it at zero and keep it
 /// with `y`. Four right-hand-side evaluations. Agrees with [`gill_step`] to

@@ -8,7 +8,7 @@ use nalgebra::SVector;
 /// [`Stepper::derivative_or_eval`](crate::Stepper::derivative_or_eval)).
 /// Third-order accurate (error O(h⁴)) for a smooth solution, so it samples a
 /// 4th-order run at fixed output times without shortening steps. Outside
-/// [t0, t1] it extrapolates. If `t1 == t0` it returns `y0`.
+/// \[t0, t1\] it extrapolates. If `t1 == t0` it returns `y0`.
 ///
 /// # Examples
 /// ```

@@ -82,10 +82,6 @@
 //!   Proc. Camb. Phil. Soc. 47, 96–108.
 //! - Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4 (step-size control).
 
-// Units are written `[s]`, `[m]` in docs (style.md), which rustdoc would take
-// for intra-doc links; real links in this crate are written with backticks.
-#![allow(rustdoc::broken_intra_doc_links)]
-
 mod error;
 mod gill;
 mod hermite;

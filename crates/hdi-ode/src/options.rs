@@ -56,21 +56,21 @@ pub enum ErrorNorm {
 /// event refinement re-integrates with the same two half steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AdaptiveOptions<const N: usize> {
-    /// Relative tolerance rtol [-]; default 1e-6; ≥ 0 and finite.
+    /// Relative tolerance rtol \[-\]; default 1e-6; ≥ 0 and finite.
     pub rtol: f64,
-    /// Absolute tolerance of each component, atol_i [unit of y_i]; default 1e-9;
+    /// Absolute tolerance of each component, atol_i \[unit of y_i\]; default 1e-9;
     /// each ≥ 0 and finite, and > 0 where rtol = 0.
     pub atol: SVector<f64, N>,
-    /// Safety factor on the proposed step [-]; default 0.9; in (0, 1].
+    /// Safety factor on the proposed step \[-\]; default 0.9; in (0, 1].
     pub safety: f64,
-    /// Smallest step factor [-]; default 0.2; in (0, 1).
+    /// Smallest step factor \[-\]; default 0.2; in (0, 1).
     pub min_factor: f64,
-    /// Largest step factor [-]; default 5; > 1 and finite.
+    /// Largest step factor \[-\]; default 5; > 1 and finite.
     pub max_factor: f64,
-    /// Smallest step the controller may ask for, h_min [s]; default 0; ≥ 0 and
+    /// Smallest step the controller may ask for, h_min \[s\]; default 0; ≥ 0 and
     /// finite. Steps the caller shortens (to land on a breakpoint) are exempt.
     pub h_min: f64,
-    /// First trial step h_init [s]; default +∞ (the caller's bound on the first
+    /// First trial step h_init \[s\]; default +∞ (the caller's bound on the first
     /// step); > h_min.
     pub h_init: f64,
     /// Norm of the weighted error; default [`ErrorNorm::Rms`].
@@ -168,7 +168,7 @@ pub enum StepControl<const N: usize> {
 pub struct StepperOptions<const N: usize> {
     /// Event locator; default [`Locator::Illinois`].
     pub locator: Locator,
-    /// Width of the final event bracket relative to the trial step [-];
+    /// Width of the final event bracket relative to the trial step \[-\];
     /// default 1e-6 (model.md §8); in (0, 1): the bracket must end below h.
     pub event_time_tol: f64,
     /// Sub-sampled sign scan: the trial step's event functions are also
@@ -180,7 +180,7 @@ pub struct StepperOptions<const N: usize> {
     /// Chatter guard: more than this many events within `chatter_window` is an
     /// error; default 200 (model.md §8); 0 = guard off.
     pub chatter_max_events: usize,
-    /// Chatter guard window [s]; default 1e-9 (model.md §8); finite and ≥ 0.
+    /// Chatter guard window \[s\]; default 1e-9 (model.md §8); finite and ≥ 0.
     pub chatter_window: f64,
     /// Fixed or adaptive steps; default [`StepControl::Fixed`].
     pub control: StepControl<N>,

@@ -12,7 +12,7 @@ use nalgebra::SVector;
 pub enum StepOutcome {
     /// The step was taken in full; no event function changed side.
     Advanced {
-        /// The new time t [s].
+        /// The new time t \[s\].
         t: f64,
     },
     /// The step stopped just past the earliest crossing of an event function.
@@ -21,7 +21,7 @@ pub enum StepOutcome {
         /// bracket's secant estimate when several crossed inside it; all of
         /// them are in [`Stepper::crossed`]).
         index: usize,
-        /// The landing time t [s], at most `event_time_tol · h` past the crossing.
+        /// The landing time t \[s\], at most `event_time_tol · h` past the crossing.
         t: f64,
     },
 }
@@ -70,7 +70,7 @@ pub struct Stepper<const N: usize> {
     /// Ring of the last event times, for the chatter guard.
     chatter: Vec<f64>,
     chatter_next: usize,
-    /// Step proposed by the error controller h_next [s] (adaptive only).
+    /// Step proposed by the error controller h_next \[s\] (adaptive only).
     h_next: f64,
     options: StepperOptions<N>,
     stats: Stats,
@@ -148,7 +148,7 @@ impl<const N: usize> Stepper<N> {
         Ok(s)
     }
 
-    /// Current time t [s].
+    /// Current time t \[s\].
     #[inline]
     #[must_use]
     pub fn t(&self) -> f64 {
@@ -199,7 +199,7 @@ impl<const N: usize> Stepper<N> {
         &self.options
     }
 
-    /// The error controller's proposal for the next step h_next [s]
+    /// The error controller's proposal for the next step h_next \[s\]
     /// (adaptive control only; +∞ before the first step when `h_init` is +∞).
     #[must_use]
     pub fn h_next(&self) -> Option<f64> {
@@ -412,7 +412,7 @@ impl<const N: usize> Stepper<N> {
         Ok(StepOutcome::Event { index, t: self.t })
     }
 
-    /// Shrinks the bracket [lo, hi] (no crossing at lo, one at hi) to width
+    /// Shrinks the bracket \[lo, hi\] (no crossing at lo, one at hi) to width
     /// ≤ tol; returns hi and the state there. Event values at the ends stay
     /// in `g_lo`, `g_hi`.
     #[allow(clippy::too_many_arguments)]
@@ -616,7 +616,7 @@ enum Buf {
 }
 
 /// Where the secant through (0, a) and (1, b) meets zero, for a, b on
-/// different sides; in [0, 1].
+/// different sides; in \[0, 1\].
 #[inline]
 fn secant_fraction(a: f64, b: f64) -> f64 {
     let s = a / (a - b);

@@ -60,7 +60,7 @@ pub enum SliderError {
         "chattering at t = {t:e} s on pad {pad} ({function}): {count} events within {window:e} s"
     )]
     Chattering {
-        /// Time of the last event [s].
+        /// Time of the last event \[s\].
         t: f64,
         /// Pad number, 1 to 3 (pad 1 is the trailing pad).
         pad: usize,
@@ -68,13 +68,13 @@ pub enum SliderError {
         function: &'static str,
         /// Events counted in the window.
         count: usize,
-        /// The window [s].
+        /// The window \[s\].
         window: f64,
     },
     /// The state became non-finite (NaN or infinite).
     #[error("the state became non-finite at t = {t:e} s (last regimes of pads 1-3: {regimes})")]
     NonFinite {
-        /// Time of the failed step [s].
+        /// Time of the failed step \[s\].
         t: f64,
         /// The pads' regimes then.
         regimes: String,

@@ -24,13 +24,13 @@ pub enum ModeKind {
 pub struct Mode {
     /// What the mode mostly moves.
     pub kind: ModeKind,
-    /// Undamped natural frequency [Hz].
+    /// Undamped natural frequency \[Hz\].
     pub frequency: f64,
-    /// Damped frequency [Hz] (from the eigenvalues of the full first-order system).
+    /// Damped frequency \[Hz\] (from the eigenvalues of the full first-order system).
     pub damped_frequency: f64,
-    /// Damping ratio of the mode [-].
+    /// Damping ratio of the mode \[-\].
     pub damping_ratio: f64,
-    /// Mode shape (z [m], θ [rad], φ [rad]), normalised so that its largest pad
+    /// Mode shape (z \[m\], θ \[rad\], φ \[rad\]), normalised so that its largest pad
     /// displacement is 1 m.
     pub shape: Vector3<f64>,
 }
@@ -39,11 +39,11 @@ pub struct Mode {
 /// contacting and its contact law linear; friction makes K and C non-symmetric.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Linearised {
-    /// Mass matrix diag(m, I_θ, I_φ) [kg, kg m², kg m²].
+    /// Mass matrix diag(m, I_θ, I_φ) \[kg, kg m², kg m²\].
     pub mass: Matrix3<f64>,
-    /// Stiffness matrix [SI, mixed].
+    /// Stiffness matrix \[SI, mixed\].
     pub stiffness: Matrix3<f64>,
-    /// Damping matrix [SI, mixed].
+    /// Damping matrix \[SI, mixed\].
     pub damping: Matrix3<f64>,
 }
 

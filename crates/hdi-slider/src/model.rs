@@ -15,7 +15,7 @@ use crate::error::SliderError;
 use crate::params::{ContactModel, Params, Rupture, TiltModel};
 use crate::statics::{PadContact, pad_contacts};
 
-/// The state y = (z, θ, φ, ż, θ̇, φ̇) [m, rad, rad, m/s, rad/s, rad/s].
+/// The state y = (z, θ, φ, ż, θ̇, φ̇) \[m, rad, rad, m/s, rad/s, rad/s\].
 pub type State = SVector<f64, 6>;
 
 /// Number of switching functions per pad: lubricant surface, disk surface, rupture.
@@ -28,11 +28,11 @@ pub const EVENT_NAMES: [&str; EVENTS_PER_PAD] = ["lubricant surface", "disk surf
 /// One pad's height, rate and local disk at a time and state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PadKinematics {
-    /// Gap g = z_p − z_d [m] (negative = indentation).
+    /// Gap g = z_p − z_d \[m\] (negative = indentation).
     pub gap: f64,
-    /// Gap rate ġ [m/s].
+    /// Gap rate ġ \[m/s\].
     pub gap_rate: f64,
-    /// Disk height under the pad z_d [m].
+    /// Disk height under the pad z_d \[m\].
     pub disk: f64,
 }
 
@@ -192,25 +192,25 @@ impl<'d> Tripad<'d> {
         &self.laws
     }
 
-    /// Lubricant film thickness h [m].
+    /// Lubricant film thickness h \[m\].
     #[must_use]
     pub fn film(&self) -> f64 {
         self.film
     }
 
-    /// Pad positions (x_i, y_i) in the body frame [m].
+    /// Pad positions (x_i, y_i) in the body frame \[m\].
     #[must_use]
     pub fn pads(&self) -> &[(f64, f64); 3] {
         &self.pads
     }
 
-    /// Disk velocity V and seek speed U [m/s].
+    /// Disk velocity V and seek speed U \[m/s\].
     #[must_use]
     pub fn speeds(&self) -> (f64, f64) {
         (self.velocity, self.seek)
     }
 
-    /// Height, rate and disk under pad `i` (0-based) at time t [s] and state y.
+    /// Height, rate and disk under pad `i` (0-based) at time t \[s\] and state y.
     #[inline]
     #[must_use]
     pub fn pad(&self, i: usize, t: f64, y: &State) -> PadKinematics {
@@ -225,7 +225,7 @@ impl<'d> Tripad<'d> {
         }
     }
 
-    /// Height, rate and disk under the three pads at time t [s] and state y, the values
+    /// Height, rate and disk under the three pads at time t \[s\] and state y, the values
     /// of [`Tripad::pad`] for pads 0, 1, 2.
     ///
     /// The last point evaluated is cached, keyed by the bit patterns of t and y: asked

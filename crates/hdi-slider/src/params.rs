@@ -41,9 +41,9 @@ pub(crate) fn finite(field: &'static str, value: f64) -> Result<(), SliderError>
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Pad {
-    /// Pad position x_i along the slider, toward the leading edge, from the CG [m].
+    /// Pad position x_i along the slider, toward the leading edge, from the CG \[m\].
     pub x: f64,
-    /// Pad position y_i across the slider, from the CG [m].
+    /// Pad position y_i across the slider, from the CG \[m\].
     pub y: f64,
 }
 
@@ -52,19 +52,19 @@ pub struct Pad {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SliderParams {
-    /// Slider mass m [kg]. Baseline 1.6 mg (AlTiC 1.25 × 1.0 × 0.3 mm, chosen);
+    /// Slider mass m \[kg\]. Baseline 1.6 mg (AlTiC 1.25 × 1.0 × 0.3 mm, chosen);
     /// study range 0.5–3 mg; valid: > 0.
     pub mass: f64,
-    /// Slider length a [m]. Baseline 1.25 mm (chosen); valid: > 0.
+    /// Slider length a \[m\]. Baseline 1.25 mm (chosen); valid: > 0.
     pub length: f64,
-    /// Slider width c [m]. Baseline 1.0 mm (chosen); valid: > 0.
+    /// Slider width c \[m\]. Baseline 1.0 mm (chosen); valid: > 0.
     pub width: f64,
-    /// Pitch moment of inertia I_θ [kg m²]. `None` = m a²/3 (the paper's form, with its
+    /// Pitch moment of inertia I_θ \[kg m²\]. `None` = m a²/3 (the paper's form, with its
     /// units fixed: model.md §3); valid: > 0.
     pub inertia_pitch: Option<f64>,
-    /// Roll moment of inertia I_φ [kg m²]. `None` = m c²/3 (model.md §3); valid: > 0.
+    /// Roll moment of inertia I_φ \[kg m²\]. `None` = m c²/3 (model.md §3); valid: > 0.
     pub inertia_roll: Option<f64>,
-    /// Depth e of the pad bottoms below the CG [m]: the lever arm of friction.
+    /// Depth e of the pad bottoms below the CG \[m\]: the lever arm of friction.
     /// Baseline 0.152 mm (chosen); valid: >= 0.
     pub pad_depth: f64,
     /// The three pads: pad 1 is the trailing pad (the head), pads 2 and 3 the leading
@@ -74,14 +74,14 @@ pub struct SliderParams {
 }
 
 impl SliderParams {
-    /// Pitch inertia I_θ [kg m²] in force: the explicit value, or m a²/3.
+    /// Pitch inertia I_θ \[kg m²\] in force: the explicit value, or m a²/3.
     #[must_use]
     pub fn pitch_inertia(&self) -> f64 {
         self.inertia_pitch
             .unwrap_or(self.mass * self.length * self.length / 3.0)
     }
 
-    /// Roll inertia I_φ [kg m²] in force: the explicit value, or m c²/3.
+    /// Roll inertia I_φ \[kg m²\] in force: the explicit value, or m c²/3.
     #[must_use]
     pub fn roll_inertia(&self) -> f64 {
         self.inertia_roll
@@ -94,20 +94,20 @@ impl SliderParams {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SuspensionParams {
-    /// Suspension load F [N], a constant preload toward the disk. Baseline 1 mN (paper);
+    /// Suspension load F \[N\], a constant preload toward the disk. Baseline 1 mN (paper);
     /// study range 0.5–2 mN; valid: > 0.
     pub load: f64,
-    /// Vertical stiffness k_s [N/m]. Baseline 20 N/m (chosen); valid: >= 0.
+    /// Vertical stiffness k_s \[N/m\]. Baseline 20 N/m (chosen); valid: >= 0.
     pub stiffness: f64,
-    /// Vertical damping c_s [N s/m]. Baseline 1e-4 N s/m (chosen); valid: >= 0.
+    /// Vertical damping c_s \[N s/m\]. Baseline 1e-4 N s/m (chosen); valid: >= 0.
     pub damping: f64,
-    /// Pitch stiffness k_θ [N m/rad]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
+    /// Pitch stiffness k_θ \[N m/rad\]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
     pub pitch_stiffness: f64,
-    /// Pitch damping c_θ [N m s/rad]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
+    /// Pitch damping c_θ \[N m s/rad\]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
     pub pitch_damping: f64,
-    /// Roll stiffness k_φ [N m/rad]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
+    /// Roll stiffness k_φ \[N m/rad\]. Baseline 5e-5 N m/rad (chosen); valid: >= 0.
     pub roll_stiffness: f64,
-    /// Roll damping c_φ [N m s/rad]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
+    /// Roll damping c_φ \[N m s/rad\]. Baseline 1e-10 N m s/rad (chosen); valid: >= 0.
     pub roll_damping: f64,
 }
 
@@ -140,14 +140,14 @@ pub enum TiltModel {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct LubricantParams {
-    /// Surface energy γ [J/m²]. Baseline 25 mJ/m² (paper); study range 10–50 mJ/m²;
+    /// Surface energy γ \[J/m²\]. Baseline 25 mJ/m² (paper); study range 10–50 mJ/m²;
     /// valid: >= 0.
     pub surface_energy: f64,
-    /// Film thickness h [m]. Baseline 2 nm (chosen); study range 1–4 nm; valid: > 0.
+    /// Film thickness h \[m\]. Baseline 2 nm (chosen); study range 1–4 nm; valid: > 0.
     pub thickness: f64,
-    /// Contact angle θ_c [rad]. Baseline 0 (derived); valid: [0, π).
+    /// Contact angle θ_c \[rad\]. Baseline 0 (derived); valid: [0, π).
     pub contact_angle: f64,
-    /// Filling angle φ₀ of the bridge at d = 0 [rad]. `None` = √(2h/R) (model.md §6);
+    /// Filling angle φ₀ of the bridge at d = 0 \[rad\]. `None` = √(2h/R) (model.md §6);
     /// valid: > 0.
     pub filling_angle: Option<f64>,
     /// Rupture criterion of a stretched bridge. Baseline: the neck criterion.
@@ -173,26 +173,26 @@ pub enum ContactModel {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ContactParams {
-    /// Pad radius of curvature R [m]. Baseline 5 mm (derived from the paper's k_d);
+    /// Pad radius of curvature R \[m\]. Baseline 5 mm (derived from the paper's k_d);
     /// valid: > 0.
     pub pad_radius: f64,
-    /// Young's modulus of the slider E_s [Pa]. Baseline 385 GPa (AlTiC, paper); valid: > 0.
+    /// Young's modulus of the slider E_s \[Pa\]. Baseline 385 GPa (AlTiC, paper); valid: > 0.
     pub slider_modulus: f64,
-    /// Poisson's ratio of the slider ν_s [-]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    /// Poisson's ratio of the slider ν_s \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5].
     pub slider_poisson: f64,
-    /// Young's modulus of the disk E_d [Pa]. Baseline 70.4 GPa (glass, paper); valid: > 0.
+    /// Young's modulus of the disk E_d \[Pa\]. Baseline 70.4 GPa (glass, paper); valid: > 0.
     pub disk_modulus: f64,
-    /// Poisson's ratio of the disk ν_d [-]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    /// Poisson's ratio of the disk ν_d \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5].
     pub disk_poisson: f64,
-    /// Contact damping ratio ζ [-]; c_d = 2ζ√(k_d m_c/3) (model.md §7). Baseline 0.1
+    /// Contact damping ratio ζ \[-\]; c_d = 2ζ√(k_d m_c/3) (model.md §7). Baseline 0.1
     /// (chosen); study range 0.01–0.5; valid: >= 0.
     pub damping_ratio: f64,
-    /// Mass m_c [kg] that the damping ratio refers to in c_d = 2ζ√(k_d m_c/3). `None` =
+    /// Mass m_c \[kg\] that the damping ratio refers to in c_d = 2ζ√(k_d m_c/3). `None` =
     /// the slider's mass (model.md §7), so that c_d grows as √m; set it to hold the
     /// contact damping c_d fixed while the mass varies (`docs/reproduction.md`).
     /// Valid: > 0.
     pub damping_mass: Option<f64>,
-    /// Friction coefficient μ [-]. Baseline 0.3 (chosen); valid: >= 0.
+    /// Friction coefficient μ \[-\]. Baseline 0.3 (chosen); valid: >= 0.
     pub friction: f64,
     /// Contact force law. Baseline: linear (the paper's).
     pub law: ContactModel,
@@ -203,10 +203,10 @@ pub struct ContactParams {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct DiskParams {
-    /// Disk velocity V [m/s] along −x under the slider. Baseline 10 m/s (chosen);
+    /// Disk velocity V \[m/s\] along −x under the slider. Baseline 10 m/s (chosen);
     /// study range 5–31 m/s; valid: > 0.
     pub velocity: f64,
-    /// Seek speed U [m/s] across the slider. Baseline 0 (chosen); valid: finite.
+    /// Seek speed U \[m/s\] across the slider. Baseline 0 (chosen); valid: finite.
     pub seek_speed: f64,
 }
 
@@ -259,28 +259,28 @@ pub enum InterpolationKind {
 pub struct SurfaceParams {
     /// Kind of surface. Baseline: random.
     pub kind: SurfaceKind,
-    /// rms σ of a random surface [m]. Baseline 1 nm (paper's range 0.25–2 nm); valid: > 0.
+    /// rms σ of a random surface \[m\]. Baseline 1 nm (paper's range 0.25–2 nm); valid: > 0.
     pub rms: f64,
-    /// Nondimensional correlation length λ* = λ/Δx [-] of a random surface. Baseline 10
+    /// Nondimensional correlation length λ* = λ/Δx \[-\] of a random surface. Baseline 10
     /// (paper; examples 4, 10, 80); valid: > 0.
     pub lambda_star: f64,
     /// Autocorrelation shape of a random surface. Baseline: exponential.
     pub acf: AcfShape,
     /// Seed of a random surface (ChaCha8). Baseline 1.
     pub seed: u64,
-    /// Amplitude A of a sinusoidal surface [m]. Baseline 1 nm; valid: >= 0.
+    /// Amplitude A of a sinusoidal surface \[m\]. Baseline 1 nm; valid: >= 0.
     pub amplitude: f64,
-    /// Wavelength Λ of a sinusoidal surface along X [m]. Baseline 100 µm; valid: > 0.
+    /// Wavelength Λ of a sinusoidal surface along X \[m\]. Baseline 100 µm; valid: > 0.
     pub wavelength: f64,
-    /// Amplitude of an optional sinusoid along Y [m]. Baseline 0; valid: >= 0.
+    /// Amplitude of an optional sinusoid along Y \[m\]. Baseline 0; valid: >= 0.
     pub amplitude_y: f64,
-    /// Wavelength of the optional sinusoid along Y [m]. Baseline 100 µm; valid: > 0.
+    /// Wavelength of the optional sinusoid along Y \[m\]. Baseline 100 µm; valid: > 0.
     pub wavelength_y: f64,
     /// Path of a `.npy` height grid, shape (n_y, n_x), heights in m (kind `file`).
     pub path: Option<PathBuf>,
-    /// Grid spacing Δx [m]. Baseline 2 µm (paper); valid: > 0.
+    /// Grid spacing Δx \[m\]. Baseline 2 µm (paper); valid: > 0.
     pub dx: f64,
-    /// Grid spacing Δy [m]. Baseline 2 µm (paper); valid: > 0.
+    /// Grid spacing Δy \[m\]. Baseline 2 µm (paper); valid: > 0.
     pub dy: f64,
     /// Grid columns n_x along X. `None` = sized from the run (model.md §9).
     pub nx: Option<usize>,
@@ -332,45 +332,45 @@ pub enum EventLocator {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SolverParams {
-    /// Simulated duration T [s]. Baseline 0.8 ms; valid: > 0.
+    /// Simulated duration T \[s\]. Baseline 0.8 ms; valid: > 0.
     pub duration: f64,
-    /// Settling time [s]: statistics are taken over (settle_time, duration]. Baseline
+    /// Settling time \[s\]: statistics are taken over (settle_time, duration]. Baseline
     /// 0.3 ms (model.md §9); valid: [0, duration).
     pub settle_time: f64,
-    /// Output interval of the trajectory [s]. Baseline 10 ns; valid: > 0.
+    /// Output interval of the trajectory \[s\]. Baseline 10 ns; valid: > 0.
     pub output_interval: f64,
     /// Step policy. Baseline: the paper's fixed steps.
     pub policy: Policy,
-    /// Paper policy: step while every pad flies or dives [s]. Baseline 1e-9 s (paper §V).
+    /// Paper policy: step while every pad flies or dives \[s\]. Baseline 1e-9 s (paper §V).
     pub step_flying: f64,
-    /// Paper policy: step while any pad is in contact [s]. Baseline 1e-10 s (paper §V).
+    /// Paper policy: step while any pad is in contact \[s\]. Baseline 1e-10 s (paper §V).
     pub step_contact: f64,
-    /// Paper policy: step while any pad is jumping [s]. Baseline 2e-12 s (paper §V).
+    /// Paper policy: step while any pad is jumping \[s\]. Baseline 2e-12 s (paper §V).
     pub step_jumping: f64,
-    /// Adaptive policy: relative tolerance of the local error [-]. Baseline 1e-11
+    /// Adaptive policy: relative tolerance of the local error \[-\]. Baseline 1e-11
     /// (tight enough to follow the paper's fixed steps through chaotic bouncing:
     /// `docs/performance.md`); valid: (0, 1).
     pub rtol: f64,
-    /// Adaptive policy: absolute tolerance of z [m] (and of the pad heights that θ and φ
+    /// Adaptive policy: absolute tolerance of z \[m\] (and of the pad heights that θ and φ
     /// move, scaled by the slider's half length and width). Baseline 1e-18 m (a
     /// billionth of a nm, to go with `rtol` on nm-scale heights); valid: > 0.
     pub atol_position: f64,
-    /// Adaptive policy: absolute tolerance of ż [m/s] (scaled like `atol_position` for
+    /// Adaptive policy: absolute tolerance of ż \[m/s\] (scaled like `atol_position` for
     /// the rates of θ and φ). Baseline 1e-12 m/s; valid: > 0.
     pub atol_velocity: f64,
-    /// Adaptive policy: largest step [s]. Baseline 1e-7 s; valid: > 0.
+    /// Adaptive policy: largest step \[s\]. Baseline 1e-7 s; valid: > 0.
     pub max_step: f64,
     /// Adaptive policy: land steps on the grid's cell edges under each pad, where the
     /// interpolant's second derivative jumps (issue 9). Baseline: true.
     pub land_on_cells: bool,
-    /// Event time tolerance, relative to the current step [-]. Baseline 1e-6
+    /// Event time tolerance, relative to the current step \[-\]. Baseline 1e-6
     /// (model.md §8); valid: (0, 0.5).
     pub event_tolerance: f64,
     /// Event locator. Baseline: Illinois.
     pub locator: EventLocator,
     /// Chattering guard: most events allowed inside `chatter_window`. Baseline 200.
     pub chatter_max_events: usize,
-    /// Chattering guard window [s]. Baseline 1 ns (model.md §8); valid: > 0.
+    /// Chattering guard window \[s\]. Baseline 1 ns (model.md §8); valid: > 0.
     pub chatter_window: f64,
     /// Initial condition. Baseline: the paper's.
     pub start: Start,

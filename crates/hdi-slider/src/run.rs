@@ -20,7 +20,7 @@ use nalgebra::{Matrix3, Vector3};
 /// Sees every accepted step and every regime change of a run, without the run storing
 /// them. Every method has an empty default.
 pub trait Observer {
-    /// An accepted step from `t0` to `t1` [s], ending in state `y`, taken with the pads
+    /// An accepted step from `t0` to `t1` \[s\], ending in state `y`, taken with the pads
     /// in `regimes` (the regimes before any switch at `t1`).
     fn on_step(&mut self, t0: f64, t1: f64, y: &State, regimes: &[Regime; 3]) {
         let _ = (t0, t1, y, regimes);
@@ -160,7 +160,7 @@ pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<S
     }
 }
 
-/// The cubic Hermite interpolant on [0, 1] of values p0, p1 and scaled slopes m0 = h ṗ0,
+/// The cubic Hermite interpolant on \[0, 1\] of values p0, p1 and scaled slopes m0 = h ṗ0,
 /// m1 = h ṗ1.
 #[inline]
 fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
@@ -172,7 +172,7 @@ fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
         + (s3 - s2) * m1
 }
 
-/// Monomial coefficients (a0, a1, a2, a3) of the cubic Hermite interpolant on [0, 1]
+/// Monomial coefficients (a0, a1, a2, a3) of the cubic Hermite interpolant on \[0, 1\]
 /// of values p0, p1 and scaled slopes m0, m1: p(s) = a0 + a1 s + a2 s² + a3 s³.
 #[inline]
 fn hermite_coefficients(p0: f64, m0: f64, p1: f64, m1: f64) -> [f64; 4] {
@@ -328,7 +328,7 @@ impl<'a> Runner<'a> {
         }
     }
 
-    /// Time [s] of the next cell edge that any pad crosses after `t`, if the disk is a
+    /// Time \[s\] of the next cell edge that any pad crosses after `t`, if the disk is a
     /// grid: there the interpolant's second derivative jumps.
     fn next_cell_edge(&self, t: f64) -> f64 {
         let Some((dx, dy)) = self.disk.breakpoint_spacing() else {
@@ -377,7 +377,7 @@ impl<'a> Runner<'a> {
         }
     }
 
-    /// Contact pressure of pad `i` [Pa] at kinematics `k` in regime `r`.
+    /// Contact pressure of pad `i` \[Pa\] at kinematics `k` in regime `r`.
     fn pressure(&self, i: usize, k: &PadKinematics, t: f64) -> f64 {
         let f = self.sys.pad_force(i, k, t);
         let a = self.sys.contacts()[i].contact_radius;

@@ -13,21 +13,21 @@ use crate::params::Params;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PadContact {
-    /// Pad's share F_i of the suspension load from the frictionless tripod statics [N].
+    /// Pad's share F_i of the suspension load from the frictionless tripod statics \[N\].
     pub load_share: f64,
-    /// Static normal force on the pad W_i = F_i + F_m [N].
+    /// Static normal force on the pad W_i = F_i + F_m \[N\].
     pub static_force: f64,
-    /// Hertz contact radius a_H at W_i [m].
+    /// Hertz contact radius a_H at W_i \[m\].
     pub contact_radius: f64,
-    /// Hertz indentation δ at W_i [m].
+    /// Hertz indentation δ at W_i \[m\].
     pub indentation: f64,
-    /// Contact stiffness k_d = W_i/δ (secant, held constant through the run) [N/m].
+    /// Contact stiffness k_d = W_i/δ (secant, held constant through the run) \[N/m\].
     pub stiffness: f64,
-    /// Contact damping c_d = 2ζ√(k_d m_c/3) [N s/m].
+    /// Contact damping c_d = 2ζ√(k_d m_c/3) \[N s/m\].
     pub damping: f64,
 }
 
-/// The pads' shares F_i of the load F [N] from the statics of a rigid tripod without
+/// The pads' shares F_i of the load F \[N\] from the statics of a rigid tripod without
 /// friction: Σ F_i = F and Σ x_i F_i = Σ y_i F_i = 0 (the load acts at the CG).
 ///
 /// # Errors
@@ -41,7 +41,7 @@ pub fn load_shares(params: &Params) -> Result<[f64; 3], SliderError> {
     solve3(a, b).map(|f| [f[0], f[1], f[2]])
 }
 
-/// The full meniscus force F_m = 2πRγ(1 + cos θ_c) [N] of the run's parameters.
+/// The full meniscus force F_m = 2πRγ(1 + cos θ_c) \[N\] of the run's parameters.
 #[must_use]
 pub fn meniscus_force(params: &Params) -> f64 {
     2.0 * std::f64::consts::PI
@@ -99,7 +99,7 @@ pub fn pad_contacts(params: &Params) -> Result<[PadContact; 3], SliderError> {
     Ok(out)
 }
 
-/// The pads' normal contact forces F_ci [N] on a flat disk at rest from the statics of a
+/// The pads' normal contact forces F_ci \[N\] on a flat disk at rest from the statics of a
 /// rigid tripod with friction (model.md §10): Σ (F_ci − F_m) = F, and the moments about
 /// the CG of the normal forces and of the friction forces F_x = −μ F_c cos κ,
 /// F_y = −μ F_c sin κ at depth e vanish. The springs of the suspension are left out
@@ -128,7 +128,7 @@ pub fn rigid_contact_forces(params: &Params) -> Result<[f64; 3], SliderError> {
     solve3(a, b).map(|f| [f[0], f[1], f[2]])
 }
 
-/// Lever arms (e μ cos κ, e μ sin κ) [m] that turn a pad's normal contact force into
+/// Lever arms (e μ cos κ, e μ sin κ) \[m\] that turn a pad's normal contact force into
 /// the pitch and roll moments of its friction.
 pub(crate) fn friction_arms(params: &Params) -> (f64, f64) {
     let kappa = params.disk.seek_speed.atan2(params.disk.velocity);
@@ -139,15 +139,15 @@ pub(crate) fn friction_arms(params: &Params) -> (f64, f64) {
 /// The equilibrium of the slider on a flat disk with every pad in contact.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Equilibrium {
-    /// Bounce z [m].
+    /// Bounce z \[m\].
     pub z: f64,
-    /// Pitch θ [rad].
+    /// Pitch θ \[rad\].
     pub pitch: f64,
-    /// Roll φ [rad].
+    /// Roll φ \[rad\].
     pub roll: f64,
-    /// Normal contact force of each pad F_ci [N].
+    /// Normal contact force of each pad F_ci \[N\].
     pub contact_forces: [f64; 3],
-    /// Indentation of each pad δ_i = −g_i [m].
+    /// Indentation of each pad δ_i = −g_i \[m\].
     pub indentations: [f64; 3],
 }
 

@@ -92,16 +92,16 @@ impl EventCounts {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PadSummary {
-    /// Maximum gap max g_i [m] (negative: the pad never left the disk).
+    /// Maximum gap max g_i \[m\] (negative: the pad never left the disk).
     pub max_gap: f64,
-    /// Time of the maximum gap [s].
+    /// Time of the maximum gap \[s\].
     pub max_gap_time: f64,
-    /// Minimum gap min g_i [m] (the deepest indentation, negated).
+    /// Minimum gap min g_i \[m\] (the deepest indentation, negated).
     pub min_gap: f64,
-    /// Maximum contact pressure p_c = F_c/(π a_H²) [Pa].
+    /// Maximum contact pressure p_c = F_c/(π a_H²) \[Pa\].
     pub max_contact_pressure: f64,
     /// Fraction of the window's time in each regime: flying, diving, contacting,
-    /// jumping [-] (they sum to 1).
+    /// jumping \[-\] (they sum to 1).
     pub regime_fractions: [f64; 4],
     /// Regime changes in the window.
     pub events: EventCounts,
@@ -130,16 +130,16 @@ pub struct Work {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Summary {
-    /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) over the window [m]
+    /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) over the window \[m\]
     /// (negative: pad 1 never left the disk).
     pub z1max: f64,
-    /// Time at which pad 1 reached z1max [s].
+    /// Time at which pad 1 reached z1max \[s\].
     pub z1max_time: f64,
-    /// Maximum contact pressure of pad 1 over the window [Pa].
+    /// Maximum contact pressure of pad 1 over the window \[Pa\].
     pub max_contact_pressure: f64,
-    /// Start of the statistics window [s].
+    /// Start of the statistics window \[s\].
     pub window_start: f64,
-    /// End of the statistics window (the run's end) [s].
+    /// End of the statistics window (the run's end) \[s\].
     pub window_end: f64,
     /// Per pad, pad 1 first.
     pub pads: [PadSummary; 3],
@@ -156,7 +156,7 @@ pub struct Summary {
 /// One regime change of one pad.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Transition {
-    /// Time of the change [s].
+    /// Time of the change \[s\].
     pub t: f64,
     /// Pad, 0-based (0 is the trailing pad 1).
     pub pad: usize,
@@ -169,23 +169,23 @@ pub struct Transition {
 /// The trajectory sampled at the output interval; column-wise.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Trajectory {
-    /// Times [s].
+    /// Times \[s\].
     pub t: Vec<f64>,
-    /// Bounce z [m].
+    /// Bounce z \[m\].
     pub z: Vec<f64>,
-    /// Pitch θ [rad].
+    /// Pitch θ \[rad\].
     pub pitch: Vec<f64>,
-    /// Roll φ [rad].
+    /// Roll φ \[rad\].
     pub roll: Vec<f64>,
-    /// Per pad: gap g_i [m].
+    /// Per pad: gap g_i \[m\].
     pub gap: [Vec<f64>; 3],
-    /// Per pad: disk height under the pad z_di [m].
+    /// Per pad: disk height under the pad z_di \[m\].
     pub disk: [Vec<f64>; 3],
     /// Per pad: regime.
     pub regime: [Vec<Regime>; 3],
-    /// Per pad: vertical force F_zi [N].
+    /// Per pad: vertical force F_zi \[N\].
     pub force_z: [Vec<f64>; 3],
-    /// Per pad: contact pressure p_c [Pa].
+    /// Per pad: contact pressure p_c \[Pa\].
     pub pressure: [Vec<f64>; 3],
 }
 

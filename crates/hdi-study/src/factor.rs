@@ -14,21 +14,21 @@ use std::str::FromStr;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Factor {
-    /// x1: rms of the undulation σ [m].
+    /// x1: rms of the undulation σ \[m\].
     Rms,
-    /// x2: disk velocity V [m/s].
+    /// x2: disk velocity V \[m/s\].
     Velocity,
-    /// x3: non-dimensional correlation length λ* = λ/Δx [-].
+    /// x3: non-dimensional correlation length λ* = λ/Δx \[-\].
     LambdaStar,
-    /// x4: contact damping ratio ζ [-].
+    /// x4: contact damping ratio ζ \[-\].
     DampingRatio,
-    /// x5: slider mass m [kg].
+    /// x5: slider mass m \[kg\].
     Mass,
-    /// x6: suspension load F [N].
+    /// x6: suspension load F \[N\].
     Load,
-    /// x7: surface energy of the lubricant γ [J/m²].
+    /// x7: surface energy of the lubricant γ \[J/m²\].
     SurfaceEnergy,
-    /// x8: lubricant thickness h [m].
+    /// x8: lubricant thickness h \[m\].
     Thickness,
 }
 

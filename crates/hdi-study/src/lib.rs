@@ -57,8 +57,8 @@
 //! # Conventions
 //!
 //! - Factor values are SI on plain `f64` everywhere in the API and in
-//!   `runs.csv`: σ, h [m], V [m/s], λ*, ζ [-], m [kg], F [N], γ [J/m²];
-//!   responses z1max [m], contact pressure [Pa].
+//!   `runs.csv`: σ, h \[m\], V \[m/s\], λ*, ζ \[-\], m \[kg\], F \[N\], γ \[J/m²\];
+//!   responses z1max \[m\], contact pressure \[Pa\].
 //! - Design configs (TOML) and plots use the display units of model.md §10:
 //!   nm, m/s, -, -, mg, mN, mJ/m², nm ([`Factor::display_unit`]).
 //! - Regression logarithms are natural; exponents do not depend on the base,

@@ -13,12 +13,12 @@ pub const RUNS_CSV: &str = "runs.csv";
 /// What one simulation reports to the study.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Outcome {
-    /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) [m]; negative
+    /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) \[m\]; negative
     /// when the pad never left the disk (model.md §9).
     pub z1max: f64,
-    /// Maximum contact pressure of pad 1 [Pa].
+    /// Maximum contact pressure of pad 1 \[Pa\].
     pub max_contact_pressure: f64,
-    /// Fraction of the statistics window pad 1 spends in Hertzian contact [-].
+    /// Fraction of the statistics window pad 1 spends in Hertzian contact \[-\].
     pub contact_fraction: f64,
     /// Accepted integration steps.
     pub steps: u64,
@@ -38,7 +38,7 @@ pub struct RunRecord {
     pub values: [f64; 8],
     /// The outcome, or the error message of a failed run.
     pub result: Result<Outcome, String>,
-    /// Wall-clock time the run took [s] (measured by the study, failed runs too).
+    /// Wall-clock time the run took \[s\] (measured by the study, failed runs too).
     pub wall_time: f64,
 }
 

@@ -7,10 +7,10 @@ use serde::{Deserialize, Serialize};
 /// Which runs enter the fit (model.md §11).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Filter {
-    /// Lower bound on z1max, exclusive [m]; default 0 (the logarithm needs a
+    /// Lower bound on z1max, exclusive \[m\]; default 0 (the logarithm needs a
     /// positive height: a pad that never left the disk has z1max ≤ 0).
     pub z1max_min: f64,
-    /// Upper bound on z1max, exclusive [m]; default 10 nm (paper §VII).
+    /// Upper bound on z1max, exclusive \[m\]; default 10 nm (paper §VII).
     pub z1max_max: f64,
 }
 
@@ -39,14 +39,14 @@ pub struct Exclusions {
 pub struct Coefficient {
     /// The factor `x_i`.
     pub factor: Factor,
-    /// The exponent `a_i` [-].
+    /// The exponent `a_i` \[-\].
     pub value: f64,
-    /// Its standard error, from σ̂² (XᵀX)⁻¹ [-].
+    /// Its standard error, from σ̂² (XᵀX)⁻¹ \[-\].
     pub std_error: f64,
     /// `a_i / max_j |a_j|` over the fitted factors (paper Fig. 12 shows its
-    /// magnitude) [-].
+    /// magnitude) \[-\].
     pub normalized: f64,
-    /// The paper's value (Table I) [-].
+    /// The paper's value (Table I) \[-\].
     pub paper: f64,
 }
 
@@ -71,18 +71,18 @@ pub struct Regression {
     pub n: usize,
     /// Residual degrees of freedom, `n − p − 1` for `p` fitted factors.
     pub dof: usize,
-    /// The intercept `a_0` (natural logarithms, SI units of x and y) [-].
+    /// The intercept `a_0` (natural logarithms, SI units of x and y) \[-\].
     pub intercept: f64,
-    /// Its standard error [-].
+    /// Its standard error \[-\].
     pub intercept_std_error: f64,
     /// The exponents of the factors that varied, in the order of [`Factor::ALL`].
     pub coefficients: Vec<Coefficient>,
     /// The factors that did not vary, left out.
     pub dropped: Vec<Dropped>,
-    /// Multiple correlation coefficient R = √(1 − RSS/TSS) [-] (paper: 0.94,
+    /// Multiple correlation coefficient R = √(1 − RSS/TSS) \[-\] (paper: 0.94,
     /// 0.97).
     pub r: f64,
-    /// Residual standard deviation σ̂ = √(RSS/dof), in ln y [-].
+    /// Residual standard deviation σ̂ = √(RSS/dof), in ln y \[-\].
     pub residual_std: f64,
     /// Runs left out by the filter.
     pub excluded: Exclusions,

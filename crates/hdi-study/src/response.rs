@@ -7,9 +7,9 @@ use std::fmt;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Response {
-    /// y1: maximum bouncing height of pad 1, z1max = max_t g_1(t) [m].
+    /// y1: maximum bouncing height of pad 1, z1max = max_t g_1(t) \[m\].
     Z1max,
-    /// y2: maximum contact pressure of pad 1 [Pa].
+    /// y2: maximum contact pressure of pad 1 \[Pa\].
     ContactPressure,
 }
 

@@ -9,10 +9,10 @@ use crate::error::StudyError;
 use crate::factor::{Baseline, Factor};
 use crate::record::Outcome;
 
-/// The value [SI] of `factor` in `params`: σ = `surface.rms` [m], V = `disk.velocity`
-/// [m/s], λ* = `surface.lambda_star` [-], ζ = `contact.damping_ratio` [-],
-/// m = `slider.mass` [kg], F = `suspension.load` [N], γ = `lubricant.surface_energy`
-/// [J/m²], h = `lubricant.thickness` [m].
+/// The value \[SI\] of `factor` in `params`: σ = `surface.rms` \[m\], V = `disk.velocity`
+/// \[m/s\], λ* = `surface.lambda_star` \[-\], ζ = `contact.damping_ratio` \[-\],
+/// m = `slider.mass` \[kg\], F = `suspension.load` \[N\], γ = `lubricant.surface_energy`
+/// \[J/m²\], h = `lubricant.thickness` \[m\].
 #[must_use]
 pub fn factor_value(params: &Params, factor: Factor) -> f64 {
     match factor {
@@ -27,7 +27,7 @@ pub fn factor_value(params: &Params, factor: Factor) -> f64 {
     }
 }
 
-/// Sets `factor` to `value` [SI] in `params` (the fields of [`factor_value`]).
+/// Sets `factor` to `value` \[SI\] in `params` (the fields of [`factor_value`]).
 pub fn set_factor(params: &mut Params, factor: Factor, value: f64) {
     let slot = match factor {
         Factor::Rms => &mut params.surface.rms,

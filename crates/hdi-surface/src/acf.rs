@@ -17,8 +17,8 @@ pub enum Acf {
 }
 
 impl Acf {
-    /// Normalised autocorrelation ρ(r) = C(r)/σ² [-] at lag distance r [m]
-    /// for correlation length λ [m].
+    /// Normalised autocorrelation ρ(r) = C(r)/σ² \[-\] at lag distance r \[m\]
+    /// for correlation length λ \[m\].
     #[inline]
     #[must_use]
     pub fn correlation(self, r: f64, lambda: f64) -> f64 {
@@ -29,8 +29,8 @@ impl Acf {
         }
     }
 
-    /// Lag distance [m] where ρ falls to exactly 0.1, for correlation length λ
-    /// [m]: λ ln 10 / 2.3 (exponential) or λ √(ln 10 / 2.3) (Gaussian), a
+    /// Lag distance \[m\] where ρ falls to exactly 0.1, for correlation length λ
+    /// \[m\]: λ ln 10 / 2.3 (exponential) or λ √(ln 10 / 2.3) (Gaussian), a
     /// hair (0.1 % / 0.05 %) beyond λ because exp(−2.3) = 0.1003.
     #[must_use]
     pub fn ten_percent_lag(self, lambda: f64) -> f64 {

@@ -40,9 +40,9 @@ pub enum SurfaceError {
         axis: &'static str,
         /// Number of cells along that axis.
         cells: usize,
-        /// Length of the period along that axis L [m].
+        /// Length of the period along that axis L \[m\].
         length: f64,
-        /// The shortest valid length, 8 λ [m].
+        /// The shortest valid length, 8 λ \[m\].
         required: f64,
         /// The smallest valid number of cells along that axis.
         required_cells: usize,
@@ -78,9 +78,9 @@ pub enum SurfaceError {
     IncommensurateWavelength {
         /// `"x"` or `"y"`.
         axis: &'static str,
-        /// Grid period along that axis L [m].
+        /// Grid period along that axis L \[m\].
         period: f64,
-        /// Wavelength Λ [m].
+        /// Wavelength Λ \[m\].
         wavelength: f64,
         /// L / Λ.
         ratio: f64,

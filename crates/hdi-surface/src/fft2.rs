@@ -13,7 +13,7 @@ use rustfft::{Fft, FftPlannerScalar};
 
 /// A planned 2-D transform of an `ny` × `nx` row-major real grid.
 ///
-/// The half spectrum has `nh = nx/2 + 1` columns kx ∈ [0, nx/2] and all rows
+/// The half spectrum has `nh = nx/2 + 1` columns kx ∈ \[0, nx/2\] and all rows
 /// ky ∈ [0, ny), stored column-major ("kx-major"): bin (kx, ky) at
 /// `kx * ny + ky`. The other half follows from Hermitian symmetry,
 /// X(−kx, −ky) = conj X(kx, ky).

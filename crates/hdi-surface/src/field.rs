@@ -6,11 +6,11 @@ use std::sync::Arc;
 /// Point sample of a height field: the height and its two slopes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
-    /// Height s above the mean plane [m].
+    /// Height s above the mean plane \[m\].
     pub height: f64,
-    /// Slope along the disk's X axis, ∂s/∂X [-].
+    /// Slope along the disk's X axis, ∂s/∂X \[-\].
     pub slope_x: f64,
-    /// Slope along the disk's Y axis, ∂s/∂Y [-].
+    /// Slope along the disk's Y axis, ∂s/∂Y \[-\].
     pub slope_y: f64,
 }
 
@@ -20,17 +20,17 @@ pub struct Sample {
 /// Implementations are cheap and allocation-free: the slider calls
 /// [`sample`](HeightField::sample) for every pad at every stage of every step.
 pub trait HeightField: Send + Sync {
-    /// Height and slopes at disk coordinates (x, y) [m]; periodic where the
+    /// Height and slopes at disk coordinates (x, y) \[m\]; periodic where the
     /// field is (coordinates are taken modulo the periods, negative ones too).
     fn sample(&self, x: f64, y: f64) -> Sample;
 
-    /// Height s at disk coordinates (x, y) [m]; the same value as
+    /// Height s at disk coordinates (x, y) \[m\]; the same value as
     /// `self.sample(x, y).height`.
     fn height(&self, x: f64, y: f64) -> f64 {
         self.sample(x, y).height
     }
 
-    /// Grid spacing (Δx, Δy) [m] where the interpolant has breakpoints (cell
+    /// Grid spacing (Δx, Δy) \[m\] where the interpolant has breakpoints (cell
     /// edges at X = i Δx, Y = j Δy), `None` for a smooth analytic field.
     ///
     /// An integrator can keep its steps from straddling many breakpoints, or

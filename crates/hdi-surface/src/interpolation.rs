@@ -14,8 +14,8 @@ pub enum Interpolation {
     Bilinear,
 }
 
-/// Catmull-Rom weights of the four nodes −1, 0, 1, 2 at fraction t ∈ [0, 1]
-/// of cell [0, 1], and their derivatives d/dt.
+/// Catmull-Rom weights of the four nodes −1, 0, 1, 2 at fraction t ∈ \[0, 1\]
+/// of cell \[0, 1\], and their derivatives d/dt.
 ///
 /// Keys (1981), a = −1/2: w(s) = 3/2|s|³ − 5/2|s|² + 1 on |s| ≤ 1,
 /// −1/2|s|³ + 5/2|s|² − 4|s| + 2 on 1 < |s| ≤ 2, taken at s = t + 1, t, 1 − t, 2 − t.

@@ -59,7 +59,7 @@
 //! - T. Matsuoka, S. Fukui, T. Kato, IEEE Trans. Magn., §VI (the disk of the
 //!   paper this workspace reproduces), and the workspace's model.md §4.
 //! - N. Patir, "A numerical procedure for random generation of rough
-//!   surfaces", Wear 47 (1978) 263–277 (the paper's ref. [20]).
+//!   surfaces", Wear 47 (1978) 263–277 (the paper's ref. \[20\]).
 //! - Y. Z. Hu, K. Tonder, "Simulation of 3-D random rough surface by 2-D
 //!   digital filter and Fourier analysis", Int. J. Mach. Tools Manufact. 32
 //!   (1992) 83–90.

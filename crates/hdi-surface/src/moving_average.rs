@@ -1,5 +1,5 @@
 //! Random Gaussian surfaces by the FFT moving-average filter (Patir 1978 as
-//! the paper's ref. [20], built exact at every lag after Hu & Tonder 1992).
+//! the paper's ref. \[20\], built exact at every lag after Hu & Tonder 1992).
 
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -27,9 +27,9 @@ pub const MIN_PERIODS_IN_LAMBDA: f64 = 8.0;
 /// λ* = 10, exponential ACF, Δx = Δy = 2 µm.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MovingAverage {
-    /// Rms of the heights σ [m]; finite, > 0. Default 1e-9.
+    /// Rms of the heights σ \[m\]; finite, > 0. Default 1e-9.
     pub rms: f64,
-    /// Correlation length in grid spacings λ* = λ/Δx [-]; finite, > 0. Default 10.
+    /// Correlation length in grid spacings λ* = λ/Δx \[-\]; finite, > 0. Default 10.
     pub lambda_star: f64,
     /// Shape of the autocorrelation. Default exponential.
     pub acf: Acf,
@@ -37,9 +37,9 @@ pub struct MovingAverage {
     pub nx: usize,
     /// Nodes along Y; ny Δy ≥ 8 λ. Default 512.
     pub ny: usize,
-    /// Grid spacing along X Δx [m]; finite, > 0. Default 2e-6.
+    /// Grid spacing along X Δx \[m\]; finite, > 0. Default 2e-6.
     pub dx: f64,
-    /// Grid spacing along Y Δy [m]; finite, > 0. Default 2e-6.
+    /// Grid spacing along Y Δy \[m\]; finite, > 0. Default 2e-6.
     pub dy: f64,
 }
 
@@ -58,7 +58,7 @@ impl Default for MovingAverage {
 }
 
 impl MovingAverage {
-    /// Correlation length λ = λ* Δx [m].
+    /// Correlation length λ = λ* Δx \[m\].
     #[must_use]
     pub fn lambda(&self) -> f64 {
         self.lambda_star * self.dx

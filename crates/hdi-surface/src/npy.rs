@@ -9,7 +9,7 @@ use crate::{Provenance, Surface, SurfaceError};
 const MAGIC: &[u8] = b"\x93NUMPY";
 
 impl Surface {
-    /// Writes the heights s [m] as a version 1.0 `.npy` file: dtype `<f8`,
+    /// Writes the heights s \[m\] as a version 1.0 `.npy` file: dtype `<f8`,
     /// shape `(ny, nx)`, C order (row j is Y = j Δy). The spacing is not
     /// stored: the format has no place for it.
     ///
@@ -41,8 +41,8 @@ impl Surface {
         })
     }
 
-    /// Reads a `.npy` file of f64 heights s [m] with shape `(ny, nx)` (C or
-    /// Fortran order, either byte order), with spacings Δx, Δy [m].
+    /// Reads a `.npy` file of f64 heights s \[m\] with shape `(ny, nx)` (C or
+    /// Fortran order, either byte order), with spacings Δx, Δy \[m\].
     ///
     /// # Errors
     /// [`SurfaceError::Io`] if the file cannot be read, [`SurfaceError::Npy`]

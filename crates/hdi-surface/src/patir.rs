@@ -33,9 +33,9 @@ const MAX_ITERATIONS: usize = 60;
 /// σ = 1 nm, Δx = Δy = 2 µm, on a 64 × 64 grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PatirFilter {
-    /// Rms of the heights σ [m]; finite, > 0. Default 1e-9.
+    /// Rms of the heights σ \[m\]; finite, > 0. Default 1e-9.
     pub rms: f64,
-    /// Correlation length in grid spacings λ* = λ/Δx [-]; finite, > 0. Default 4.
+    /// Correlation length in grid spacings λ* = λ/Δx \[-\]; finite, > 0. Default 4.
     pub lambda_star: f64,
     /// Shape of the autocorrelation. Default exponential.
     pub acf: Acf,
@@ -46,9 +46,9 @@ pub struct PatirFilter {
     pub nx: usize,
     /// Nodes along Y; ny Δy ≥ 8 λ. Default 64.
     pub ny: usize,
-    /// Grid spacing along X Δx [m]; finite, > 0. Default 2e-6.
+    /// Grid spacing along X Δx \[m\]; finite, > 0. Default 2e-6.
     pub dx: f64,
-    /// Grid spacing along Y Δy [m]; finite, > 0. Default 2e-6.
+    /// Grid spacing along Y Δy \[m\]; finite, > 0. Default 2e-6.
     pub dy: f64,
 }
 
@@ -95,7 +95,7 @@ impl PatirKernel {
         self.iterations
     }
 
-    /// Final max |R(p, q) − ρ(p, q)| over the quarter-plane lags [-].
+    /// Final max |R(p, q) − ρ(p, q)| over the quarter-plane lags \[-\].
     #[must_use]
     pub fn residual(&self) -> f64 {
         self.residual
@@ -127,7 +127,7 @@ impl PatirKernel {
 }
 
 impl PatirFilter {
-    /// Correlation length λ = λ* Δx [m].
+    /// Correlation length λ = λ* Δx \[m\].
     #[must_use]
     pub fn lambda(&self) -> f64 {
         self.lambda_star * self.dx

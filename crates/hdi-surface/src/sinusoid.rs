@@ -1,4 +1,4 @@
-//! The sinusoidal undulation (the paper's ref. [12]), analytic and on a grid.
+//! The sinusoidal undulation (the paper's ref. \[12\]), analytic and on a grid.
 
 use std::f64::consts::TAU;
 
@@ -7,25 +7,25 @@ use crate::{HeightField, Provenance, Sample, Surface, SurfaceError};
 
 /// Analytic sinusoid s = A sin(2π X/Λx + φx) + B sin(2π Y/Λy + φy), with
 /// exact derivatives. B = 0 (the default of [`along_x`](Self::along_x)) gives
-/// the one-dimensional wave of the paper's ref. [12].
+/// the one-dimensional wave of the paper's ref. \[12\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sinusoid {
-    /// Amplitude of the X wave A [m]; finite.
+    /// Amplitude of the X wave A \[m\]; finite.
     pub amplitude: f64,
-    /// Wavelength of the X wave Λx [m]; finite, > 0.
+    /// Wavelength of the X wave Λx \[m\]; finite, > 0.
     pub wavelength: f64,
-    /// Phase of the X wave φx [rad]; finite.
+    /// Phase of the X wave φx \[rad\]; finite.
     pub phase: f64,
-    /// Amplitude of the Y wave B [m]; finite, 0 for none.
+    /// Amplitude of the Y wave B \[m\]; finite, 0 for none.
     pub amplitude_y: f64,
-    /// Wavelength of the Y wave Λy [m]; finite, > 0 when B ≠ 0 (ignored when B = 0).
+    /// Wavelength of the Y wave Λy \[m\]; finite, > 0 when B ≠ 0 (ignored when B = 0).
     pub wavelength_y: f64,
-    /// Phase of the Y wave φy [rad]; finite.
+    /// Phase of the Y wave φy \[rad\]; finite.
     pub phase_y: f64,
 }
 
 impl Sinusoid {
-    /// s = A sin(2π X/Λ): amplitude A [m], wavelength Λ [m], no Y wave.
+    /// s = A sin(2π X/Λ): amplitude A \[m\], wavelength Λ \[m\], no Y wave.
     #[must_use]
     pub fn along_x(amplitude: f64, wavelength: f64) -> Sinusoid {
         Sinusoid {
@@ -38,7 +38,7 @@ impl Sinusoid {
         }
     }
 
-    /// The same sinusoid with a Y wave of amplitude B [m] and wavelength Λy [m].
+    /// The same sinusoid with a Y wave of amplitude B \[m\] and wavelength Λy \[m\].
     #[must_use]
     pub fn with_y_wave(mut self, amplitude_y: f64, wavelength_y: f64) -> Sinusoid {
         self.amplitude_y = amplitude_y;
@@ -104,7 +104,7 @@ fn commensurate(axis: &'static str, period: f64, wavelength: f64) -> Result<(), 
 }
 
 impl Surface {
-    /// A grid of `nx` × `ny` nodes of spacing Δx, Δy [m] holding the
+    /// A grid of `nx` × `ny` nodes of spacing Δx, Δy \[m\] holding the
     /// sinusoid's heights at the nodes.
     ///
     /// # Errors

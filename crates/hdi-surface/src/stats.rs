@@ -12,13 +12,13 @@ use crate::fft2::Fft2;
 /// The first four moments of the heights.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Moments {
-    /// Mean height s̄ [m].
+    /// Mean height s̄ \[m\].
     pub mean: f64,
-    /// Rms about the mean, Rq = √(⟨(s − s̄)²⟩) [m].
+    /// Rms about the mean, Rq = √(⟨(s − s̄)²⟩) \[m\].
     pub rms: f64,
-    /// Skewness ⟨(s − s̄)³⟩ / Rq³ [-]; 0 for a Gaussian surface, NaN if Rq = 0.
+    /// Skewness ⟨(s − s̄)³⟩ / Rq³ \[-\]; 0 for a Gaussian surface, NaN if Rq = 0.
     pub skewness: f64,
-    /// Kurtosis ⟨(s − s̄)⁴⟩ / Rq⁴ [-] (not the excess); 3 for a Gaussian
+    /// Kurtosis ⟨(s − s̄)⁴⟩ / Rq⁴ \[-\] (not the excess); 3 for a Gaussian
     /// surface, NaN if Rq = 0.
     pub kurtosis: f64,
 }
@@ -51,25 +51,25 @@ pub fn moments(surface: &Surface) -> Moments {
     }
 }
 
-/// Mean height s̄ [m].
+/// Mean height s̄ \[m\].
 #[must_use]
 pub fn mean(surface: &Surface) -> f64 {
     moments(surface).mean
 }
 
-/// Rms about the mean Rq [m].
+/// Rms about the mean Rq \[m\].
 #[must_use]
 pub fn rms(surface: &Surface) -> f64 {
     moments(surface).rms
 }
 
-/// Skewness [-] (0 for Gaussian; NaN for a constant surface).
+/// Skewness \[-\] (0 for Gaussian; NaN for a constant surface).
 #[must_use]
 pub fn skewness(surface: &Surface) -> f64 {
     moments(surface).skewness
 }
 
-/// Kurtosis [-] (3 for Gaussian; NaN for a constant surface).
+/// Kurtosis \[-\] (3 for Gaussian; NaN for a constant surface).
 #[must_use]
 pub fn kurtosis(surface: &Surface) -> f64 {
     moments(surface).kurtosis
@@ -84,7 +84,7 @@ pub struct Autocorrelation {
     ny: usize,
     dx: f64,
     dy: f64,
-    /// c(p, q) at `q * nx + p` [m²].
+    /// c(p, q) at `q * nx + p` \[m²\].
     covariance: Vec<f64>,
 }
 
@@ -112,7 +112,7 @@ impl Autocorrelation {
         }
     }
 
-    /// Autocovariance c(p, q) [m²] at node lag (p, q) (p along X), taken
+    /// Autocovariance c(p, q) \[m²\] at node lag (p, q) (p along X), taken
     /// modulo the grid.
     #[must_use]
     pub fn covariance(&self, p: isize, q: isize) -> f64 {
@@ -121,13 +121,13 @@ impl Autocorrelation {
         self.covariance[q * self.nx + p]
     }
 
-    /// Variance c(0, 0) = Rq² [m²].
+    /// Variance c(0, 0) = Rq² \[m²\].
     #[must_use]
     pub fn variance(&self) -> f64 {
         self.covariance[0]
     }
 
-    /// Normalised autocorrelation ρ(p, q) = c(p, q)/c(0, 0) [-] at node lag
+    /// Normalised autocorrelation ρ(p, q) = c(p, q)/c(0, 0) \[-\] at node lag
     /// (p, q); 0 at every lag but (0, 0) for a constant surface.
     #[must_use]
     pub fn at(&self, p: isize, q: isize) -> f64 {
@@ -142,7 +142,7 @@ impl Autocorrelation {
         }
     }
 
-    /// ρ at the lag vector (ℓx, ℓy) [m], bilinear between node lags.
+    /// ρ at the lag vector (ℓx, ℓy) \[m\], bilinear between node lags.
     #[must_use]
     pub fn at_lag(&self, lx: f64, ly: f64) -> f64 {
         let (u, v) = (lx / self.dx, ly / self.dy);
@@ -154,7 +154,7 @@ impl Autocorrelation {
         bottom * (1.0 - ty) + top * ty
     }
 
-    /// Correlation length along X [m]: the first lag where ρ(p, 0) falls to
+    /// Correlation length along X \[m\]: the first lag where ρ(p, 0) falls to
     /// 0.1, interpolated between nodes linearly in ln ρ (exact for an
     /// exponential ACF). `None` if ρ stays above 0.1 over half the period.
     #[must_use]
@@ -162,7 +162,7 @@ impl Autocorrelation {
         ten_percent(|p| self.at(p, 0), self.nx / 2).map(|l| l * self.dx)
     }
 
-    /// Correlation length along Y [m], as [`correlation_length_x`](Self::correlation_length_x).
+    /// Correlation length along Y \[m\], as [`correlation_length_x`](Self::correlation_length_x).
     #[must_use]
     pub fn correlation_length_y(&self) -> Option<f64> {
         ten_percent(|q| self.at(0, q), self.ny / 2).map(|l| l * self.dy)
@@ -175,12 +175,12 @@ pub fn autocorrelation(surface: &Surface) -> Autocorrelation {
     Autocorrelation::of(surface)
 }
 
-/// Correlation lengths λx, λy [m] (10 % decay along each axis).
+/// Correlation lengths λx, λy \[m\] (10 % decay along each axis).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CorrelationLength {
-    /// Along X [m]; `None` if the ACF stays above 0.1 over half the period.
+    /// Along X \[m\]; `None` if the ACF stays above 0.1 over half the period.
     pub x: Option<f64>,
-    /// Along Y [m]; `None` likewise.
+    /// Along Y \[m\]; `None` likewise.
     pub y: Option<f64>,
 }
 
@@ -216,9 +216,9 @@ fn ten_percent(rho: impl Fn(isize) -> f64, limit: usize) -> Option<f64> {
 /// One annulus of the radially averaged power spectral density.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PsdBin {
-    /// Mean wavenumber |q| of the bin's modes [rad/m].
+    /// Mean wavenumber |q| of the bin's modes \[rad/m\].
     pub q: f64,
-    /// Mean PSD C(q) of the bin's modes [m⁴].
+    /// Mean PSD C(q) of the bin's modes \[m⁴\].
     pub psd: f64,
     /// Number of modes averaged.
     pub count: usize,
@@ -226,7 +226,7 @@ pub struct PsdBin {
 
 /// The radially averaged PSD of the heights.
 ///
-/// C(q) = Δx Δy |Σ (s − s̄) e^{−i q·r}|² / (nx ny) [m⁴] at the grid's wave
+/// C(q) = Δx Δy |Σ (s − s̄) e^{−i q·r}|² / (nx ny) \[m⁴\] at the grid's wave
 /// vectors q = 2π (kx/Lx, ky/Ly), normalised so that
 /// Rq² = Σ_q C(q) / (Lx Ly). Modes are binned by |q| in annuli of width
 /// Δq = 2π / min(Lx, Ly) centred on multiples of Δq; q = 0 is left out (it

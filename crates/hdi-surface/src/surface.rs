@@ -7,7 +7,7 @@ use crate::interpolation::catmull_rom;
 use crate::{HeightField, Interpolation, Provenance, Sample, SurfaceError};
 
 /// Ghost nodes on each side of the padded copy: one before, two after, the
-/// reach of the 4 × 4 Catmull-Rom stencil of cell [i, i + 1].
+/// reach of the 4 × 4 Catmull-Rom stencil of cell \[i, i + 1\].
 const PAD_BEFORE: usize = 1;
 const PAD_AFTER: usize = 2;
 
@@ -29,7 +29,7 @@ pub struct Surface {
     dy: f64,
     heights: Vec<f64>,
     /// (ny + 3) rows of (nx + 3) nodes: node (i, j) of the period, for
-    /// i ∈ [−1, nx + 1], j ∈ [−1, ny + 1], at `(j + 1) * stride + i + 1`.
+    /// i ∈ \[−1, nx + 1\], j ∈ \[−1, ny + 1\], at `(j + 1) * stride + i + 1`.
     padded: Vec<f64>,
     stride: usize,
     inv_dx: f64,
@@ -56,8 +56,8 @@ impl fmt::Debug for Surface {
 }
 
 impl Surface {
-    /// A grid from user heights s [m], row-major (`heights[j * nx + i]` at
-    /// X = i Δx, Y = j Δy), with spacings Δx, Δy [m].
+    /// A grid from user heights s \[m\], row-major (`heights[j * nx + i]` at
+    /// X = i Δx, Y = j Δy), with spacings Δx, Δy \[m\].
     ///
     /// # Errors
     /// [`SurfaceError::InvalidCount`] if `nx` or `ny` is 0,
@@ -160,38 +160,38 @@ impl Surface {
         self.ny
     }
 
-    /// Grid spacing along X, Δx [m].
+    /// Grid spacing along X, Δx \[m\].
     #[must_use]
     pub fn dx(&self) -> f64 {
         self.dx
     }
 
-    /// Grid spacing along Y, Δy [m].
+    /// Grid spacing along Y, Δy \[m\].
     #[must_use]
     pub fn dy(&self) -> f64 {
         self.dy
     }
 
-    /// Period along X, Lx = n_x Δx [m].
+    /// Period along X, Lx = n_x Δx \[m\].
     #[must_use]
     pub fn period_x(&self) -> f64 {
         self.nx_f * self.dx
     }
 
-    /// Period along Y, Ly = n_y Δy [m].
+    /// Period along Y, Ly = n_y Δy \[m\].
     #[must_use]
     pub fn period_y(&self) -> f64 {
         self.ny_f * self.dy
     }
 
-    /// Node heights s [m], row-major: `heights()[j * nx + i]` sits at
+    /// Node heights s \[m\], row-major: `heights()[j * nx + i]` sits at
     /// X = i Δx, Y = j Δy.
     #[must_use]
     pub fn heights(&self) -> &[f64] {
         &self.heights
     }
 
-    /// Height s [m] of node (i, j), indices taken modulo (n_x, n_y).
+    /// Height s \[m\] of node (i, j), indices taken modulo (n_x, n_y).
     #[must_use]
     pub fn node(&self, i: isize, j: isize) -> f64 {
         let i = i.rem_euclid(self.nx as isize) as usize;
@@ -219,11 +219,11 @@ impl Surface {
     }
 
     /// Cell coordinate of x along one axis: index i ∈ [0, n) of the cell
-    /// [i, i + 1] and fraction t ∈ [0, 1] within it.
+    /// \[i, i + 1\] and fraction t ∈ \[0, 1\] within it.
     ///
     /// `u` = x/Δx inside the first period [0, n) is used as it is (the
     /// common case, one predictable branch). Otherwise it is brought into
-    /// [0, n] as `rem_euclid` would, with a multiply by the precomputed 1/n
+    /// \[0, n\] as `rem_euclid` would, with a multiply by the precomputed 1/n
     /// instead of a division; rounding may leave it a hair below 0 (then n is
     /// added) or at n (then the index wraps to 0 with t = 0: the end of the
     /// last cell is the start of the first). The clamp keeps absurdly far
@@ -332,7 +332,7 @@ fn dot4(w: &[f64; 4], v: &[f64; 4]) -> f64 {
 }
 
 impl HeightField for Surface {
-    /// Height and slopes at (x, y) [m] from the surface's interpolant,
+    /// Height and slopes at (x, y) \[m\] from the surface's interpolant,
     /// periodic in both directions; the slopes are the exact derivatives of
     /// the same interpolant.
     #[inline]

@@ -8,7 +8,7 @@
 //! to the nearest image):
 //!
 //! - the sample ACF ρ̂(τ) has Bartlett's variance
-//!   (1/N) Σ_k [ρ_k² + ρ_{k+τ} ρ_{k−τ} − 4 ρ_τ ρ_k ρ_{k−τ} + 2 ρ_τ² ρ_k²],
+//!   (1/N) Σ_k \[ρ_k² + ρ_{k+τ} ρ_{k−τ} − 4 ρ_τ ρ_k ρ_{k−τ} + 2 ρ_τ² ρ_k²\],
 //!   and, because the sample mean is removed, a bias −b (1 − ρ_τ) with
 //!   b = Σ_k ρ_k / N = Var(mean)/σ²;
 //! - skewness has variance 6 Σ_k ρ_k³ / N and kurtosis 24 Σ_k ρ_k⁴ / N

@@ -33,7 +33,7 @@ pub fn linear_law() -> impl Strategy<Value = ContactLaw> {
     })
 }
 
-/// A random valid pad with the given contact law strategy: μ 0–1, κ in [−π, π].
+/// A random valid pad with the given contact law strategy: μ 0–1, κ in \[−π, π\].
 pub fn pad_with(law: impl Strategy<Value = ContactLaw>) -> impl Strategy<Value = PadLaw> {
     (
         meniscus(),

@@ -7,7 +7,7 @@ use std::cell::Cell;
 
 /// Harmonic oscillator x'' = −ω² x, y = (x, v).
 pub struct Oscillator {
-    /// Angular frequency ω [rad/s].
+    /// Angular frequency ω \[rad/s\].
     pub omega: f64,
 }
 
@@ -29,11 +29,11 @@ impl Oscillator {
 /// x'' = −g in flight (x > 0), x'' = −g − ω² x in contact (x ≤ 0). One event
 /// function, g_0 = x. No damping, so the motion is exactly periodic.
 pub struct Bounce {
-    /// Gravity g [m/s²].
+    /// Gravity g \[m/s²\].
     pub gravity: f64,
-    /// Spring angular frequency ω = √(k/m) [rad/s].
+    /// Spring angular frequency ω = √(k/m) \[rad/s\].
     pub omega: f64,
-    /// Drop height H [m].
+    /// Drop height H \[m\].
     pub height: f64,
     /// Discrete state: in contact with the spring.
     pub contact: Cell<bool>,
@@ -70,21 +70,21 @@ impl Bounce {
     pub fn y0(&self) -> SVector<f64, 2> {
         SVector::<f64, 2>::new(self.height, 0.0)
     }
-    /// Fall time to the spring t_c = √(2H/g) [s].
+    /// Fall time to the spring t_c = √(2H/g) \[s\].
     pub fn t_fall(&self) -> f64 {
         (2.0 * self.height / self.gravity).sqrt()
     }
-    /// Impact speed √(2gH) [m/s].
+    /// Impact speed √(2gH) \[m/s\].
     pub fn v_impact(&self) -> f64 {
         (2.0 * self.gravity * self.height).sqrt()
     }
     /// Contact duration: x(s) = −g/ω²(1 − cos ωs) − (v/ω) sin ωs = 0 at
-    /// tan(ωs/2) = −vω/g, so τ = 2(π − atan(vω/g))/ω [s].
+    /// tan(ωs/2) = −vω/g, so τ = 2(π − atan(vω/g))/ω \[s\].
     pub fn t_contact(&self) -> f64 {
         2.0 * (std::f64::consts::PI - (self.v_impact() * self.omega / self.gravity).atan())
             / self.omega
     }
-    /// Period of the motion T = 2 t_c + τ [s].
+    /// Period of the motion T = 2 t_c + τ \[s\].
     pub fn period(&self) -> f64 {
         2.0 * self.t_fall() + self.t_contact()
     }
@@ -128,9 +128,9 @@ impl Bounce {
 /// function, g_0 = x). From the apex (A, 0) its half-arcs are exact sines:
 /// crossings every π/ω₁ and π/ω₂ alternately after the first at π/(2ω₁).
 pub struct Bilinear {
-    /// Angular frequency on the x > 0 side ω₁ [rad/s].
+    /// Angular frequency on the x > 0 side ω₁ \[rad/s\].
     pub omega_up: f64,
-    /// Angular frequency on the x ≤ 0 side ω₂ [rad/s].
+    /// Angular frequency on the x ≤ 0 side ω₂ \[rad/s\].
     pub omega_down: f64,
     /// Discrete state: on the x ≤ 0 side.
     pub down: Cell<bool>,
