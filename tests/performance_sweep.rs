@@ -93,9 +93,9 @@ fn with_step_factor(mut p: Params, factor: f64) -> Params {
 
 /// Pad 1's regimes, in order.
 fn pad1_sequence(r: &Run) -> Vec<hdi_slider::Regime> {
-    r.transitions
+    r.regime_changes
         .iter()
-        .filter(|t| t.pad == 0)
+        .filter(|t| t.pad.number() == 1)
         .map(|t| t.to)
         .collect()
 }

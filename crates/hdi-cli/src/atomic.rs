@@ -84,4 +84,31 @@ mod tests {
         // Nothing else is left in the directory.
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     }
+
+    #[test]
+    fn an_interrupted_write_leaves_no_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("summary.json");
+        let e = write_atomic(&target, |w| {
+            w.write_all(&[b'x'; 100_000])?;
+            Err(std::io::Error::other("disk full"))
+        })
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("summary.json") && e.to_string().contains("disk full"),
+            "{e}"
+        );
+        // Neither the target nor a temporary file is left.
+        assert!(!target.exists());
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+
+        // A file already there stays whole when its replacement fails.
+        std::fs::write(&target, "old").unwrap();
+        let _ = write_atomic(&target, |w| {
+            w.write_all(b"new, but only half")?;
+            Err(std::io::Error::other("stopped"))
+        });
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "old");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
 }

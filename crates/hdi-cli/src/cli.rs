@@ -6,12 +6,11 @@ use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
-use hdi_slider::Params;
-use hdi_study::Shard;
+use hdi::config::{self, params_toml};
+use hdi::slider::Params;
+use hdi::study::Shard;
 
-use crate::config;
 use crate::error::CliError;
-use crate::keys::params_toml;
 
 const ABOUT: &str = "Simulate a tripad contact recording head over a randomly undulating disk";
 
@@ -166,7 +165,9 @@ impl Preset {
     pub fn sets(self) -> Vec<String> {
         match self {
             Preset::Baseline => Vec::new(),
-            Preset::Calibrated => config::sets_from_baseline(&Params::paper_calibrated()),
+            Preset::Calibrated => {
+                config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
+            }
         }
     }
 }
@@ -200,7 +201,10 @@ impl ParamArgs {
     /// # Errors
     /// As [`config::load`].
     pub fn load(&self) -> Result<Params, CliError> {
-        config::load(self.config.as_deref(), &with_preset(self.preset, &self.set))
+        Ok(config::load(
+            self.config.as_deref(),
+            &with_preset(self.preset, &self.set),
+        )?)
     }
 }
 

@@ -1,8 +1,9 @@
-//! The progress bar of a run, by simulated time, on stderr.
+//! Progress bars on stderr: of a run, by simulated time; of a study, by runs finished.
 
 use std::io::IsTerminal;
 
-use hdi_slider::{Observer, Regime, State};
+use hdi::slider::{Observer, Regime, State};
+use hdi::study::{RunRecord, StudyObserver};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 /// An [`Observer`] that moves a progress bar as simulated time advances. It draws
@@ -61,5 +62,59 @@ impl Observer for Progress {
                 self.duration * 1e6
             ));
         }
+    }
+}
+
+/// A [`StudyObserver`] that moves a bar by runs finished and counts the failed ones.
+/// It draws nothing when stderr is not a terminal or when asked to be quiet.
+#[derive(Debug)]
+pub struct StudyProgress {
+    bar: ProgressBar,
+    failed: std::sync::atomic::AtomicUsize,
+}
+
+impl StudyProgress {
+    /// A bar for a study; hidden if `quiet` or if stderr is not a terminal.
+    #[must_use]
+    pub fn new(quiet: bool) -> StudyProgress {
+        let bar = if quiet || !std::io::stderr().is_terminal() {
+            ProgressBar::hidden()
+        } else {
+            let bar = ProgressBar::new(0);
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "{elapsed_precise} [{wide_bar}] {pos}/{len} runs, eta {eta} {msg}",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            bar
+        };
+        StudyProgress {
+            bar,
+            failed: std::sync::atomic::AtomicUsize::new(0),
+        }
+    }
+}
+
+impl StudyObserver for StudyProgress {
+    fn on_start(&self, total: usize, done: usize) {
+        self.bar.set_length(total as u64);
+        self.bar.set_position(done as u64);
+        self.bar.reset_eta();
+    }
+
+    fn on_run(&self, record: &RunRecord) {
+        if record.result.is_err() {
+            let n = self
+                .failed
+                .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+                + 1;
+            self.bar.set_message(format!("{n} failed"));
+        }
+        self.bar.inc(1);
+    }
+
+    fn on_finish(&self) {
+        self.bar.finish();
     }
 }

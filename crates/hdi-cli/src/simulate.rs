@@ -3,26 +3,22 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use hdi_slider::{Params, Run, Simulation, SliderError, SurfaceKind};
+use hdi::slider::{Params, Run, RunReport, Simulation, SliderError, SurfaceKind};
 
 use crate::atomic::{prepare_dir, write_atomic};
 use crate::error::CliError;
 use crate::plot::trajectory_svg;
 use crate::progress::Progress;
-use crate::summary::SummaryFile;
 use crate::trajectory::write_csv;
 
-/// The files that `hdi simulate` writes into its output directory.
-pub const SIMULATE_FILES: [&str; 3] = ["summary.json", "trajectory.csv", "trajectory.svg"];
-
-/// Runs `params` and writes [`SIMULATE_FILES`] into `out` (created if missing). The
+/// Runs `params` and writes `summary.json`, `trajectory.csv` and `trajectory.svg` into `out` (created if missing). The
 /// progress bar shows unless `quiet`. Returns the run and its summary.
 ///
 /// # Errors
-/// [`CliError::OutDir`] before the run if `out` cannot be written; [`CliError::Invalid`]
+/// [`CliError::OutDir`] before the run if `out` cannot be written; [`CliError::Config`]
 /// for a height file that cannot be read; [`CliError::Run`] if the run fails;
 /// [`CliError::Write`] or [`CliError::Plot`] if an output cannot be written.
-pub fn simulate(params: &Params, out: &Path, quiet: bool) -> Result<(Run, SummaryFile), CliError> {
+pub fn simulate(params: &Params, out: &Path, quiet: bool) -> Result<(Run, RunReport), CliError> {
     prepare_dir(out)?;
     let start = Instant::now();
     let sim = Simulation::new(params.clone()).map_err(|e| setup_error(params, e))?;
@@ -32,7 +28,7 @@ pub fn simulate(params: &Params, out: &Path, quiet: bool) -> Result<(Run, Summar
     let run = run.map_err(CliError::Run)?;
     let wall = start.elapsed().as_secs_f64();
 
-    let summary = SummaryFile::new(params, &run, wall);
+    let summary = RunReport::new(&run, wall);
     let path = |name: &str| -> PathBuf { out.join(name) };
     write_atomic(&path("summary.json"), |w| {
         serde_json::to_writer_pretty(&mut *w, &summary)?;
@@ -60,10 +56,7 @@ pub(crate) fn setup_error(params: &Params, e: SliderError) -> CliError {
             | SliderError::GridTooLarge { .. },
             _,
         )
-        | (SliderError::Surface(_), SurfaceKind::File) => CliError::Invalid {
-            origin: None,
-            source: e,
-        },
+        | (SliderError::Surface(_), SurfaceKind::File) => CliError::invalid(e),
         _ => CliError::Run(e),
     }
 }

@@ -5,13 +5,14 @@
 
 use std::path::{Path, PathBuf};
 
-use hdi_slider::Params;
-use hdi_study::{
+use hdi::slider::Params;
+use hdi::study::{
     Design, Filter, OneFactorPlot, Response, RunRecord, Shard, StudySummary, TableOne, baseline_of,
     plot_coefficients, plot_one_factor, run_study, simulate_run,
 };
 
-use crate::config;
+use hdi::config;
+
 use crate::error::CliError;
 
 /// The top-level table of a study config that holds the design; every other table
@@ -30,12 +31,14 @@ pub struct StudyConfig {
 /// `--set` overrides applied to the model.
 ///
 /// # Errors
-/// [`CliError::ReadConfig`] and the config errors of [`config::load`] for the model
+/// [`CliError::Config`]: the config errors of [`config::load`] for the model
 /// tables; [`CliError::Study`] for the design.
 pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CliError::ReadConfig {
-        path: path.to_owned(),
-        source,
+    let text = std::fs::read_to_string(path).map_err(|source| {
+        CliError::Config(config::ConfigError::ReadConfig {
+            path: path.to_owned(),
+            source,
+        })
     })?;
     let design = Design::from_toml_str(&text).map_err(CliError::Study)?;
     let params = config::load_except(Some(path), sets, &[DESIGN_TABLE])?;
@@ -71,7 +74,8 @@ pub fn study(
     let runs = config.design.runs().map_err(CliError::Study)?;
     let baseline = baseline_of(&config.params).map_err(CliError::Study)?;
     let params = &config.params;
-    let summary = run_study(&runs, out, shard, threads, !quiet, &baseline, |r| {
+    let progress = crate::progress::StudyProgress::new(quiet);
+    let summary = run_study(&runs, out, shard, threads, &progress, &baseline, |r| {
         simulate_run(params, r)
     })
     .map_err(CliError::Study)?;
@@ -100,7 +104,7 @@ pub fn merge(
         path: out.to_owned(),
         source,
     })?;
-    let records = hdi_study::merge(shards, out).map_err(CliError::Study)?;
+    let records = hdi::study::merge(shards, out).map_err(CliError::Study)?;
     let written = outputs(&records, design, stem, out)?;
     Ok((records, written))
 }

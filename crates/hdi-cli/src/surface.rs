@@ -2,29 +2,24 @@
 
 use std::path::Path;
 
-use hdi_slider::{Params, SurfaceKind};
+use hdi::slider::{DiskStats, Params, SurfaceKind, disk_grid, disk_stats, report_lags, target_acf};
 
 use crate::atomic::{prepare_dir, temp_in, write_atomic};
 use crate::error::CliError;
 use crate::plot::{SurfacePlot, surface_svg};
-use crate::surface_stats::{
-    SurfaceStats, disk_grid, kind_name, report_lags, surface_stats, target_acf,
-};
+use crate::simulate::setup_error;
 
-/// The files that `hdi surface` writes into its output directory.
-pub const SURFACE_FILES: [&str; 3] = ["surface.npy", "surface_stats.json", "surface.svg"];
-
-/// Builds the disk of `params` and writes [`SURFACE_FILES`] into `out` (created if
+/// Builds the disk of `params` and writes `surface.npy`, `surface_stats.json` and `surface.svg` into `out` (created if
 /// missing). Returns the statistics written.
 ///
 /// # Errors
-/// [`CliError::OutDir`] if `out` cannot be written, [`CliError::Invalid`] for a height
+/// [`CliError::OutDir`] if `out` cannot be written, [`CliError::Config`] for a height
 /// file that cannot be read, [`CliError::Run`] if generation fails, [`CliError::Write`]
 /// or [`CliError::Plot`] if an output cannot be written.
-pub fn surface(params: &Params, out: &Path) -> Result<SurfaceStats, CliError> {
+pub fn surface(params: &Params, out: &Path) -> Result<DiskStats, CliError> {
     prepare_dir(out)?;
-    let (grid, note) = disk_grid(params)?;
-    let stats = surface_stats(params, &grid, note);
+    let (grid, note) = disk_grid(params).map_err(|e| setup_error(params, e))?;
+    let stats = disk_stats(params, &grid, note);
 
     let npy = out.join("surface.npy");
     // The library writes the file itself; write it next to the target and rename, so
@@ -68,7 +63,13 @@ pub fn surface(params: &Params, out: &Path) -> Result<SurfaceStats, CliError> {
             grid.nx(),
             grid.ny()
         ),
-        k => format!("{} disk: grid {} x {}, rms {:.3} nm", kind_name(k), grid.nx(), grid.ny(), stats.measured.rms * 1e9),
+        k => format!(
+            "{} disk: grid {} x {}, rms {:.3} nm",
+            k.name(),
+            grid.nx(),
+            grid.ny(),
+            stats.measured.rms * 1e9
+        ),
     };
     let lambda_cells = match f.kind {
         SurfaceKind::Random => f.lambda_star,

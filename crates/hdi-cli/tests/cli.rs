@@ -7,7 +7,7 @@ use std::process::Output;
 mod common;
 use common::{hdi, stderr};
 
-use hdi_slider::Params;
+use hdi::slider::Params;
 
 /// A short run: 20 µs simulated with the adaptive policy (a few hundred steps).
 const SHORT: [&str; 6] = [
@@ -42,7 +42,7 @@ fn params_output_reads_back_as_the_baseline() {
     let path = dir.path().join("run.toml");
     std::fs::write(&path, &text).unwrap();
     assert_eq!(
-        hdi_cli::load(Some(&path), &[]).unwrap(),
+        hdi::config::load(Some(&path), &[]).unwrap(),
         Params::paper_baseline()
     );
 }
@@ -123,7 +123,7 @@ fn simulate_writes_the_three_files_with_their_keys_and_columns() {
     }
     // The full parameters read back as the run's.
     let params: Params = serde_json::from_value(s["params"].clone()).unwrap();
-    assert_eq!(params.solver.policy, hdi_slider::Policy::Adaptive);
+    assert_eq!(params.solver.policy, hdi::slider::Policy::Adaptive);
     assert_eq!(params.solver.duration.to_bits(), 2e-5f64.to_bits());
 
     let mut csv = csv::Reader::from_path(out.join("trajectory.csv")).unwrap();
@@ -282,33 +282,6 @@ fn an_unwritable_output_directory_exits_2() {
 }
 
 #[test]
-fn an_interrupted_write_leaves_no_file() {
-    let dir = tempfile::tempdir().unwrap();
-    let target = dir.path().join("summary.json");
-    let e = hdi_cli::write_atomic(&target, |w| {
-        w.write_all(&[b'x'; 100_000])?;
-        Err(std::io::Error::other("disk full"))
-    })
-    .unwrap_err();
-    assert!(
-        e.to_string().contains("summary.json") && e.to_string().contains("disk full"),
-        "{e}"
-    );
-    // Neither the target nor a temporary file is left.
-    assert!(!target.exists());
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
-
-    // A file already there stays whole when its replacement fails.
-    std::fs::write(&target, "old").unwrap();
-    let _ = hdi_cli::write_atomic(&target, |w| {
-        w.write_all(b"new, but only half")?;
-        Err(std::io::Error::other("stopped"))
-    });
-    assert_eq!(std::fs::read_to_string(&target).unwrap(), "old");
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
-}
-
-#[test]
 fn surface_writes_the_grid_its_statistics_and_its_picture() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("disk");
@@ -324,7 +297,7 @@ fn surface_writes_the_grid_its_statistics_and_its_picture() {
         "surface.seed=3",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let grid = hdi_surface::Surface::read_npy(&out.join("surface.npy"), 2e-6, 2e-6).unwrap();
+    let grid = hdi::surface::Surface::read_npy(&out.join("surface.npy"), 2e-6, 2e-6).unwrap();
     assert_eq!((grid.nx(), grid.ny()), (128, 96));
     let s = json(&out.join("surface_stats.json"));
     assert_eq!(s["kind"], "random");
@@ -373,7 +346,7 @@ fn surface_writes_the_grid_its_statistics_and_its_picture() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let again =
-        hdi_surface::Surface::read_npy(&dir.path().join("again/surface.npy"), 2e-6, 2e-6).unwrap();
+        hdi::surface::Surface::read_npy(&dir.path().join("again/surface.npy"), 2e-6, 2e-6).unwrap();
     assert_eq!(again.heights(), grid.heights());
 }
 

@@ -16,7 +16,7 @@ fn pad_force(c: &mut Criterion) {
         meniscus,
         contact,
         0.3,
-        0.0,
+        [10.0, 0.0],
         Tilt::Vertical,
         RuptureCriterion::Neck,
     )
@@ -25,8 +25,8 @@ fn pad_force(c: &mut Criterion) {
         meniscus,
         contact,
         0.3,
-        0.0,
-        Tilt::ConvectedFoot { speed: 10.0 },
+        [10.0, 0.0],
+        Tilt::ConvectedFoot,
         RuptureCriterion::Neck,
     )
     .unwrap();

@@ -8,6 +8,7 @@ use crate::error::{ForcesError, check};
 ///
 /// Every law is clamped to `F_c ≥ 0` by [`ContactLaw::force`]: a contact cannot pull.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum ContactLaw {
     /// The paper's spring–damper, `F_c = k_d δ + c_d δ̇` (eq. 7). The damper term jumps
     /// in at touch-down by `c_d δ̇`.

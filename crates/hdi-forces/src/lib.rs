@@ -21,14 +21,14 @@
 //! let meniscus = Meniscus::new(5e-3, 25e-3, 0.0, 2e-9)?;
 //! let (k_d, m) = (4.168e5, 1.6e-6); // contact stiffness [N/m] (hdi-hertz), slider mass [kg]
 //! let contact = ContactLaw::Linear { stiffness: k_d, damping: contact_damping(0.1, k_d, m) };
-//! let pad = PadLaw::new(meniscus, contact, 0.3, 0.0, Tilt::Vertical, RuptureCriterion::Neck)?;
+//! let pad = PadLaw::new(meniscus, contact, 0.3, [10.0, 0.0], Tilt::Vertical, RuptureCriterion::Neck)?;
 //! assert!((pad.rupture_distance() - 431e-9).abs() < 1e-9); // d_r ≈ 431 nm
 //!
 //! // A pad coming down from 5 nm: flying, then a bridge forms as it touches the film.
 //! let mut state = pad.initial_state(5e-9);
 //! assert_eq!(state.regime, Regime::Flying);
 //! assert_eq!(pad.force(5e-9, -0.01, &state, 0.0).z, 0.0);
-//! assert_eq!(pad.update(2e-9, &mut state, 1e-7), Some(Transition::BridgeFormed));
+//! assert_eq!(pad.update(2e-9, &mut state, 1e-7), [Transition::BridgeFormed]);
 //! assert_eq!(pad.force(2e-9, -0.01, &state, 1e-7).z, -pad.full_force());
 //!
 //! // At rest on a flat disk with a third of 1 mN: the Hertz indentation, 4.569 nm.

@@ -6,6 +6,8 @@ use crate::error::{ForcesError, check};
 
 /// When a stretched bridge breaks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum RuptureCriterion {
     /// The neck (narrowest horizontal section) of the toroidal meniscus vanishes,
     /// `r_n(d_r) = 0` (the paper's §III criterion; model.md §6). Baseline 431 nm.
@@ -66,16 +68,24 @@ impl Meniscus {
     ) -> Result<Meniscus, ForcesError> {
         check::positive("radius", radius)?;
         check::positive("film_thickness", film_thickness)?;
-        // model.md §6: φ₀ = √(2h/R)
         let m = Meniscus {
             radius,
             surface_energy,
             contact_angle,
             film_thickness,
-            filling_angle: (2.0 * film_thickness / radius).sqrt(),
+            filling_angle: Meniscus::default_filling_angle(film_thickness, radius),
         };
         m.validate()?;
         Ok(m)
+    }
+
+    /// The default filling angle φ₀ = √(2h/R) \[rad\] of a bridge over a film of
+    /// thickness h \[m\] under a pad of radius R \[m\] (model.md §6: the bridge holds
+    /// the liquid of the pad cap immersed in the film, V_b = π R h²).
+    #[inline]
+    #[must_use]
+    pub fn default_filling_angle(film_thickness: f64, radius: f64) -> f64 {
+        (2.0 * film_thickness / radius).sqrt()
     }
 
     /// The same bridge with filling angle φ₀ \[rad\] instead of the default.

@@ -49,7 +49,8 @@ pub struct PadForce {
 /// other constants of the laws computed once.
 ///
 /// Forces in each regime (model.md §6, paper eqs. 5–9), with `F_m` the full meniscus
-/// force, `κ` the seek angle, `μ` the friction coefficient:
+/// force, `κ = atan2(U, V)` the direction of the disk's motion under the pad, `μ` the
+/// friction coefficient:
 ///
 /// ```text
 /// flying      F = 0
@@ -68,6 +69,7 @@ pub struct PadLaw {
     contact: ContactLaw,
     friction: f64,
     kappa: f64,
+    speed: f64,
     tilt: Tilt,
     criterion: RuptureCriterion,
     // Derived once.
@@ -79,28 +81,31 @@ pub struct PadLaw {
 
 impl PadLaw {
     /// A validated pad law: the bridge, the contact law, the friction coefficient
-    /// μ \[-\], the seek angle κ = atan2(U, V) \[rad\], the bridge tilt and the rupture
-    /// criterion. Computes the rupture distance d_r once.
+    /// μ \[-\], the disk's velocity under the pad `[V, U]` \[m/s\] (V along the slider,
+    /// U across it, as in model.md §1), the bridge tilt and the rupture criterion.
+    /// Friction and a tilted bridge pull along the disk's motion, at the angle
+    /// κ = atan2(U, V); a convected bridge foot travels at √(V² + U²). Computes the
+    /// rupture distance d_r once.
     ///
     /// # Errors
     /// The meniscus's or contact law's validation error; [`ForcesError::OutOfRange`]
-    /// naming `friction` (finite, ≥ 0), `kappa` (finite), `tilt_speed` (finite, ≥ 0), or
+    /// naming `friction` (finite, ≥ 0), `disk_velocity` (both components finite), or
     /// `rupture_distance` when the neck criterion finds no finite root.
     pub fn new(
         meniscus: Meniscus,
         contact: ContactLaw,
         friction: f64,
-        kappa: f64,
+        disk_velocity: [f64; 2],
         tilt: Tilt,
         rupture: RuptureCriterion,
     ) -> Result<PadLaw, ForcesError> {
         meniscus.validate()?;
         contact.validate()?;
         check::non_negative("friction", friction)?;
-        check::finite("kappa", kappa)?;
-        if let Tilt::ConvectedFoot { speed } = tilt {
-            check::non_negative("tilt_speed", speed)?;
-        }
+        let [v, u] = disk_velocity;
+        check::finite("disk_velocity", v)?;
+        check::finite("disk_velocity", u)?;
+        let kappa = u.atan2(v);
         let rupture_distance = meniscus.rupture_distance(rupture);
         if !rupture_distance.is_finite() {
             return Err(ForcesError::OutOfRange {
@@ -114,6 +119,7 @@ impl PadLaw {
             contact,
             friction,
             kappa,
+            speed: v.hypot(u),
             tilt,
             criterion: rupture,
             full_force: meniscus.full_force(),
@@ -141,10 +147,16 @@ impl PadLaw {
         self.friction
     }
 
-    /// Seek angle κ \[rad\].
+    /// Direction κ = atan2(U, V) \[rad\] of the disk's motion under the pad.
     #[must_use]
     pub fn kappa(&self) -> f64 {
         self.kappa
+    }
+
+    /// Speed √(V² + U²) \[m/s\] of the disk under the pad.
+    #[must_use]
+    pub fn disk_speed(&self) -> f64 {
+        self.speed
     }
 
     /// The bridge tilt.
@@ -256,7 +268,8 @@ impl PadLaw {
             Regime::Jumping => {
                 let d = gap - self.meniscus.film_thickness;
                 let f = f_m * self.meniscus.decay(d);
-                let (sin_xi, cos_xi) = self.tilt.sin_cos(d, t - state.left_film_at);
+                let travel = self.speed * (t - state.left_film_at);
+                let (sin_xi, cos_xi) = self.tilt.sin_cos(d, travel);
                 let fh = f * sin_xi;
                 PadForce {
                     x: -fh * self.cos_kappa,
@@ -288,14 +301,15 @@ impl PadLaw {
     }
 
     /// Applies the discrete transitions at a landed event at gap g \[m\], time t \[s\], and
-    /// says what happened.
+    /// says what happened: the transitions of [`Transition::path`] from the regime
+    /// before to the regime after (empty when nothing changed).
     ///
     /// A bridge forms when `g ≤ h` and ruptures when `g − h − d_r > 0`; the regime is
     /// then recomputed, and on entering jumping t₀ is set to `t`. Call it at a point on
     /// the far side of a crossing (where the switching function has changed sign); at
-    /// a point where nothing changed it returns `None` and leaves the state as it was,
+    /// a point where nothing changed it returns nothing and leaves the state as it was,
     /// so calling it for every pad at every event is safe.
-    pub fn update(&self, gap: f64, state: &mut PadState, t: f64) -> Option<Transition> {
+    pub fn update(&self, gap: f64, state: &mut PadState, t: f64) -> &'static [Transition] {
         let h = self.meniscus.film_thickness;
         if !state.bridge && gap <= h {
             state.bridge = true;
@@ -308,7 +322,7 @@ impl PadLaw {
             state.left_film_at = t;
         }
         state.regime = new;
-        Transition::between(old, new)
+        Transition::path(old, new)
     }
 
     /// Gap g \[m\] at which the pad, at rest on a flat disk, pushes up with force

@@ -75,26 +75,51 @@ pub enum Transition {
 }
 
 impl Transition {
-    /// The transition from regime `from` to regime `to`, `None` when they are equal.
+    /// The transitions a change of regime from `from` to `to` is made of, in the order
+    /// a continuous gap path meets them: one for a change between neighbouring regimes,
+    /// none when the regimes are equal.
     ///
-    /// Pairs that skip a regime (which a continuous gap path cannot do, but a coarse
-    /// landing could) are named by the change of the bridge or film state they imply:
-    /// flying → contacting is [`BridgeFormed`](Transition::BridgeFormed), contacting →
-    /// jumping [`LeftFilm`](Transition::LeftFilm), jumping → contacting
-    /// [`ReenteredFilm`](Transition::ReenteredFilm), and diving or contacting → flying
-    /// [`BridgeRuptured`](Transition::BridgeRuptured). Flying → jumping cannot happen
-    /// (no bridge forms above the film) and gives `None`.
+    /// This is the one counting rule of the workspace: a change that skips a regime
+    /// (which a continuous gap cannot make, but a landing that carries a pad across two
+    /// boundaries closer than the event tolerance can) counts as every transition it
+    /// implies. Flying → contacting is [`BridgeFormed`](Transition::BridgeFormed) then
+    /// [`TouchedDisk`](Transition::TouchedDisk); contacting → jumping is
+    /// [`LeftDisk`](Transition::LeftDisk) then [`LeftFilm`](Transition::LeftFilm);
+    /// jumping → contacting is [`ReenteredFilm`](Transition::ReenteredFilm) then
+    /// [`TouchedDisk`](Transition::TouchedDisk); diving → flying is
+    /// [`LeftFilm`](Transition::LeftFilm) then [`BridgeRuptured`](Transition::BridgeRuptured),
+    /// and contacting → flying starts with [`LeftDisk`](Transition::LeftDisk). Flying →
+    /// jumping cannot happen (no bridge forms above the film) and is empty.
+    ///
+    /// # Examples
+    /// ```
+    /// use hdi_forces::{Regime, Transition};
+    /// assert_eq!(Transition::path(Regime::Diving, Regime::Contacting), [Transition::TouchedDisk]);
+    /// assert_eq!(
+    ///     Transition::path(Regime::Flying, Regime::Contacting),
+    ///     [Transition::BridgeFormed, Transition::TouchedDisk]
+    /// );
+    /// assert!(Transition::path(Regime::Jumping, Regime::Jumping).is_empty());
+    /// ```
     #[must_use]
-    pub fn between(from: Regime, to: Regime) -> Option<Transition> {
+    pub fn path(from: Regime, to: Regime) -> &'static [Transition] {
         use Regime::{Contacting as C, Diving as D, Flying as F, Jumping as J};
+        use Transition::{
+            BridgeFormed, BridgeRuptured, LeftDisk, LeftFilm, ReenteredFilm, TouchedDisk,
+        };
         match (from, to) {
-            (F, D) | (F, C) => Some(Transition::BridgeFormed),
-            (J, F) | (D, F) | (C, F) => Some(Transition::BridgeRuptured),
-            (D, C) => Some(Transition::TouchedDisk),
-            (C, D) => Some(Transition::LeftDisk),
-            (D, J) | (C, J) => Some(Transition::LeftFilm),
-            (J, D) | (J, C) => Some(Transition::ReenteredFilm),
-            (F, J) | (F, F) | (D, D) | (C, C) | (J, J) => None,
+            (F, D) => &[BridgeFormed],
+            (F, C) => &[BridgeFormed, TouchedDisk],
+            (D, C) => &[TouchedDisk],
+            (C, D) => &[LeftDisk],
+            (D, J) => &[LeftFilm],
+            (C, J) => &[LeftDisk, LeftFilm],
+            (J, D) => &[ReenteredFilm],
+            (J, C) => &[ReenteredFilm, TouchedDisk],
+            (J, F) => &[BridgeRuptured],
+            (D, F) => &[LeftFilm, BridgeRuptured],
+            (C, F) => &[LeftDisk, LeftFilm, BridgeRuptured],
+            (F, J) | (F, F) | (D, D) | (C, C) | (J, J) => &[],
         }
     }
 }
@@ -115,18 +140,48 @@ mod tests {
         assert_eq!(regime(f64::NAN, h, false), Regime::Flying);
     }
 
+    /// The regimes along the gap axis, top down, as `regime` gives them on the way
+    /// down (no bridge above the film) and up (bridge intact).
+    fn side(r: Regime) -> (i32, bool) {
+        match r {
+            Regime::Flying => (3, false),
+            Regime::Jumping => (3, true),
+            Regime::Diving => (2, true),
+            Regime::Contacting => (1, true),
+        }
+    }
+
     #[test]
-    fn every_pair_is_named_once() {
+    fn every_path_walks_the_boundaries_it_crosses() {
         use Regime::*;
         let all = [Flying, Diving, Contacting, Jumping];
         for a in all {
             for b in all {
-                let t = Transition::between(a, b);
-                assert_eq!(
-                    t.is_none(),
-                    a == b || (a == Flying && b == Jumping),
-                    "{a:?} → {b:?}"
-                );
+                let path = Transition::path(a, b);
+                // Replaying the path from `a` ends in `b`, one boundary a transition.
+                let mut r = a;
+                for t in path {
+                    r = match (r, t) {
+                        (Flying, Transition::BridgeFormed) => Diving,
+                        (Diving, Transition::TouchedDisk) => Contacting,
+                        (Contacting, Transition::LeftDisk) => Diving,
+                        (Diving, Transition::LeftFilm) => Jumping,
+                        (Jumping, Transition::ReenteredFilm) => Diving,
+                        (Jumping, Transition::BridgeRuptured) => Flying,
+                        other => panic!("{a:?} → {b:?}: {other:?} is not a step"),
+                    };
+                }
+                if a == Flying && b == Jumping {
+                    assert!(path.is_empty());
+                    continue;
+                }
+                assert_eq!(r, b, "{a:?} → {b:?}");
+                // Each transition crosses one boundary (or breaks the bridge in place):
+                // as many as the levels between the two regimes, plus the rupture.
+                let ((la, _), (lb, bridge_b)) = (side(a), side(b));
+                let rupture = usize::from(a != Flying && !bridge_b);
+                let levels = (la - lb).unsigned_abs() as usize;
+                assert_eq!(path.len(), levels + rupture, "{a:?} → {b:?}");
             }
         }
     }

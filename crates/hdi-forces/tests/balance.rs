@@ -14,7 +14,7 @@ fn baseline(contact: ContactLaw) -> PadLaw {
         meniscus,
         contact,
         0.3,
-        0.0,
+        [10.0, 0.0],
         Tilt::Vertical,
         RuptureCriterion::Neck,
     )

@@ -108,7 +108,7 @@ proptest! {
         prop_assert_eq!(state.regime, Regime::Flying);
         let before = law.force(h.next_up(), rate, &state, 0.0);
         prop_assert_eq!(before, PadForce::default());
-        prop_assert_eq!(law.update(h, &mut state, 1e-6), Some(Transition::BridgeFormed));
+        prop_assert_eq!(law.update(h, &mut state, 1e-6), [Transition::BridgeFormed]);
         let after = law.force(h, rate, &state, 1e-6);
         prop_assert_eq!(after.z - before.z, -law.full_force());
         prop_assert_eq!((after.x, after.y), (0.0, 0.0));
@@ -122,7 +122,11 @@ proptest! {
         let dr = law.rupture_distance();
         let g = h + dr;
         let mut state = law.initial_state(0.0);
-        prop_assert_eq!(law.update(h + 1e-3 * dr, &mut state, 0.0), Some(Transition::LeftFilm));
+        // From the disk straight out of the film: both boundaries crossed, both counted.
+        prop_assert_eq!(
+            law.update(h + 1e-3 * dr, &mut state, 0.0),
+            [Transition::LeftDisk, Transition::LeftFilm]
+        );
         prop_assert_eq!(law.regime(g, &state), Regime::Jumping); // d = d_r is still jumping
         let before = law.force(g, 0.1, &state, t);
         let g_dr = law.meniscus().decay(g - h); // G at d = g − h, which rounds d_r
@@ -131,7 +135,7 @@ proptest! {
         // |F| = F_m G for any tilt and κ: a few roundings of f.
         prop_assert!(close(mag, f, 8.0 * f64::EPSILON, f));
         let beyond = g.next_up().max(g * (1.0 + 1e-15));
-        prop_assert_eq!(law.update(beyond, &mut state, t), Some(Transition::BridgeRuptured));
+        prop_assert_eq!(law.update(beyond, &mut state, t), [Transition::BridgeRuptured]);
         let after = law.force(beyond, 0.1, &state, t);
         prop_assert_eq!(after, PadForce::default());
     }
@@ -147,7 +151,7 @@ fn baseline_rupture_jump_is_about_1e_5_f_m() {
             damping: 0.0943,
         },
         0.3,
-        0.0,
+        [10.0, 0.0],
         hdi_forces::Tilt::Vertical,
         hdi_forces::RuptureCriterion::Neck,
     )

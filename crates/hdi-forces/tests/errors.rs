@@ -58,9 +58,9 @@ fn bad_meniscus_parameters() {
     );
 }
 
-fn pad(contact: ContactLaw, mu: f64, kappa: f64, tilt: Tilt) -> Result<PadLaw, ForcesError> {
+fn pad(contact: ContactLaw, mu: f64, seek: f64, tilt: Tilt) -> Result<PadLaw, ForcesError> {
     let m = Meniscus::new(5e-3, 25e-3, 0.0, 2e-9).unwrap();
-    PadLaw::new(m, contact, mu, kappa, tilt, RuptureCriterion::Neck)
+    PadLaw::new(m, contact, mu, [10.0, seek], tilt, RuptureCriterion::Neck)
 }
 
 #[test]
@@ -75,12 +75,11 @@ fn bad_pad_parameters() {
             "friction"
         );
     }
-    assert_eq!(
-        field(pad(ok, 0.3, f64::NAN, Tilt::Vertical).unwrap_err()),
-        "kappa"
-    );
-    let t = Tilt::ConvectedFoot { speed: -1.0 };
-    assert_eq!(field(pad(ok, 0.3, 0.0, t).unwrap_err()), "tilt_speed");
+    for u in [f64::NAN, f64::INFINITY] {
+        for t in [Tilt::Vertical, Tilt::ConvectedFoot] {
+            assert_eq!(field(pad(ok, 0.3, u, t).unwrap_err()), "disk_velocity");
+        }
+    }
     for (k, c, name) in [
         (0.0, 0.1, "stiffness"),
         (-1.0, 0.1, "stiffness"),
@@ -115,7 +114,17 @@ fn bad_pad_parameters() {
     // A bad meniscus built from its public fields is caught too.
     let mut m = Meniscus::new(5e-3, 25e-3, 0.0, 2e-9).unwrap();
     m.contact_angle = -1.0;
-    assert!(PadLaw::new(m, ok, 0.3, 0.0, Tilt::Vertical, RuptureCriterion::Neck).is_err());
+    assert!(
+        PadLaw::new(
+            m,
+            ok,
+            0.3,
+            [10.0, 0.0],
+            Tilt::Vertical,
+            RuptureCriterion::Neck
+        )
+        .is_err()
+    );
 }
 
 #[test]
@@ -127,9 +136,27 @@ fn neck_that_never_closes_is_rejected() {
         stiffness: 4e5,
         damping: 0.1,
     };
-    let err = PadLaw::new(m, ok, 0.3, 0.0, Tilt::Vertical, RuptureCriterion::Neck).unwrap_err();
+    let err = PadLaw::new(
+        m,
+        ok,
+        0.3,
+        [10.0, 0.0],
+        Tilt::Vertical,
+        RuptureCriterion::Neck,
+    )
+    .unwrap_err();
     assert_eq!(field(err), "rupture_distance");
-    assert!(PadLaw::new(m, ok, 0.3, 0.0, Tilt::Vertical, RuptureCriterion::Lian).is_ok());
+    assert!(
+        PadLaw::new(
+            m,
+            ok,
+            0.3,
+            [10.0, 0.0],
+            Tilt::Vertical,
+            RuptureCriterion::Lian
+        )
+        .is_ok()
+    );
 }
 
 #[test]

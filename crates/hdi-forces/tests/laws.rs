@@ -22,7 +22,7 @@ proptest! {
         law.update(h + d.max(1e-3 * h), &mut state, 0.0);
         let f = law.force(h + d, 0.0, &state, elapsed);
         let g = law.full_force() * law.meniscus().decay(d);
-        let (sx, cx) = law.tilt().sin_cos(d, elapsed);
+        let (sx, cx) = law.tilt().sin_cos(d, law.disk_speed() * elapsed);
         let k = law.kappa();
         // One or two products per component: 4 ulps of F_m G.
         let tol = 4.0 * f64::EPSILON * g;
@@ -85,8 +85,8 @@ fn nan_gap_is_harmless() {
             damping: contact_damping(0.1, 4.168e5, 1.6e-6),
         },
         0.3,
-        0.0,
-        Tilt::ConvectedFoot { speed: 10.0 },
+        [10.0, 0.0],
+        Tilt::ConvectedFoot,
         RuptureCriterion::Neck,
     )
     .unwrap();

@@ -63,7 +63,7 @@ proptest! {
             if g - h - dr > 0.0 { wetted = false; }
             prop_assert!(legal(before.regime, state.regime),
                 "{:?} → {:?} at g = {}", before.regime, state.regime, g);
-            prop_assert_eq!(event, Transition::between(before.regime, state.regime));
+            prop_assert_eq!(event, Transition::path(before.regime, state.regime));
             prop_assert_eq!(state.bridge, state.regime.has_bridge());
             prop_assert_eq!(state.bridge, wetted, "at g = {}", g);
             // The regime that force() uses is the state's, after an update.
@@ -80,7 +80,7 @@ proptest! {
             }
             // Updating again at the same point changes nothing.
             let again = state;
-            prop_assert_eq!(law.update(g, &mut state, t + 1.0), None);
+            prop_assert!(law.update(g, &mut state, t + 1.0).is_empty());
             prop_assert_eq!(state, again);
         }
     }
@@ -113,7 +113,7 @@ fn same_gap_is_flying_down_and_jumping_up() {
             damping: 0.0943,
         },
         0.3,
-        0.0,
+        [10.0, 0.0],
         hdi_forces::Tilt::Vertical,
         hdi_forces::RuptureCriterion::Neck,
     )
@@ -121,29 +121,26 @@ fn same_gap_is_flying_down_and_jumping_up() {
     let g = 10e-9; // 8 nm above the 2 nm film
     let mut state = law.initial_state(20e-9);
     assert_eq!(state.regime, Regime::Flying);
-    assert_eq!(law.update(g, &mut state, 0.0), None);
+    assert!(law.update(g, &mut state, 0.0).is_empty());
     assert_eq!(state.regime, Regime::Flying); // on the way down
     assert_eq!(
         law.update(2e-9, &mut state, 1e-9),
-        Some(Transition::BridgeFormed)
+        [Transition::BridgeFormed]
     );
     assert_eq!(
         law.update(-1e-9, &mut state, 2e-9),
-        Some(Transition::TouchedDisk)
+        [Transition::TouchedDisk]
     );
-    assert_eq!(
-        law.update(1e-9, &mut state, 3e-9),
-        Some(Transition::LeftDisk)
-    );
-    assert_eq!(law.update(g, &mut state, 4e-9), Some(Transition::LeftFilm));
+    assert_eq!(law.update(1e-9, &mut state, 3e-9), [Transition::LeftDisk]);
+    assert_eq!(law.update(g, &mut state, 4e-9), [Transition::LeftFilm]);
     assert_eq!(state.regime, Regime::Jumping); // on the way up
     assert_eq!(state.left_film_at, 4e-9);
     let f = law.force(g, 0.0, &state, 5e-9);
     assert!(f.z < 0.0 && f.z > -law.full_force());
     assert_eq!(
         law.update(440e-9, &mut state, 6e-9),
-        Some(Transition::BridgeRuptured)
+        [Transition::BridgeRuptured]
     );
-    assert_eq!(law.update(g, &mut state, 7e-9), None);
+    assert!(law.update(g, &mut state, 7e-9).is_empty());
     assert_eq!(state.regime, Regime::Flying); // down again: flying
 }

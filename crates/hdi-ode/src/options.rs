@@ -10,6 +10,8 @@ use nalgebra::SVector;
 /// `[lo, hi]` with no crossing at `lo` and one at `hi`, until
 /// `hi − lo ≤ event_time_tol · h`; the stepper then lands on `hi`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Locator {
     /// Halve the bracket: exactly ⌈log₂(1/event_time_tol)⌉ re-integrations an
     /// event (20 at the default 1e-6). The paper's "the step is made smaller".

@@ -1,13 +1,14 @@
 //! The disk under the slider: the surface of the run's parameters, and its size
 //! (model.md §4, §9).
 
-use hdi_surface::{Acf, HeightField, Interpolation, MovingAverage, Sample, Sinusoid, Surface};
+use hdi_surface::{HeightField, MovingAverage, Sample, Sinusoid, Surface};
 
 use crate::error::SliderError;
-use crate::params::{AcfShape, InterpolationKind, Params, SurfaceKind};
+use crate::params::{Params, SurfaceKind};
 
 /// The disk surface a run samples: a height grid or an analytic field.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub enum Disk {
     /// A periodic height grid (random, user-supplied or read from a file).
     Grid(Surface),
@@ -76,13 +77,6 @@ pub fn grid_size(params: &Params) -> (usize, usize) {
 /// heights and the sampler's padded copy, and more for the FFT's work arrays.
 pub const MAX_GRID_NODES: usize = 1 << 28;
 
-fn interpolation(kind: InterpolationKind) -> Interpolation {
-    match kind {
-        InterpolationKind::CatmullRom => Interpolation::CatmullRom,
-        InterpolationKind::Bilinear => Interpolation::Bilinear,
-    }
-}
-
 /// Builds the disk of the run's parameters: generates a random surface, reads a file,
 /// or sets up an analytic one.
 ///
@@ -112,10 +106,7 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
             let generator = MovingAverage {
                 rms: f.rms,
                 lambda_star: f.lambda_star,
-                acf: match f.acf {
-                    AcfShape::Exponential => Acf::Exponential,
-                    AcfShape::Gaussian => Acf::Gaussian,
-                },
+                acf: f.acf,
                 nx,
                 ny,
                 dx: f.dx,
@@ -124,7 +115,7 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
             Ok(Disk::Grid(
                 generator
                     .generate(f.seed)?
-                    .with_interpolation(interpolation(f.interpolation)),
+                    .with_interpolation(f.interpolation),
             ))
         }
         SurfaceKind::File => {
@@ -133,11 +124,54 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
                 reason: "surface.kind = \"file\" needs the path of a .npy height grid",
             })?;
             Ok(Disk::Grid(
-                Surface::read_npy(path, f.dx, f.dy)?
-                    .with_interpolation(interpolation(f.interpolation)),
+                Surface::read_npy(path, f.dx, f.dy)?.with_interpolation(f.interpolation),
             ))
         }
     }
+}
+
+/// The disk of `params` as a grid: the run's own grid for the random and file kinds;
+/// for the analytic kinds (sinusoidal, flat), their heights sampled at the nodes of a
+/// grid of the run's size ([`grid_size`]), with a note that says so. A sinusoid whose
+/// wavelength is a whole number of cells gets a whole number of waves in the period
+/// (n rounded up), so that the grid's periodic statistics are the sinusoid's.
+///
+/// This is the grid that `hdi surface` writes: a run over an analytic kind samples the
+/// field itself, never this grid.
+///
+/// # Errors
+/// As [`build_disk`].
+pub fn disk_grid(params: &Params) -> Result<(Surface, Option<String>), SliderError> {
+    let disk = build_disk(params)?;
+    let f = &params.surface;
+    let (mut nx, mut ny) = grid_size(params);
+    if let Disk::Grid(s) = disk {
+        return Ok((s, None));
+    }
+    let whole = |n: usize, wavelength: f64, d: f64| {
+        let cells = wavelength / d;
+        let c = cells.round();
+        if c >= 1.0 && (cells - c).abs() < 1e-9 * cells {
+            let c = c as usize;
+            n.div_ceil(c) * c
+        } else {
+            n
+        }
+    };
+    if f.kind == SurfaceKind::Sinusoidal {
+        nx = whole(nx, f.wavelength, f.dx);
+        if f.amplitude_y > 0.0 {
+            ny = whole(ny, f.wavelength_y, f.dy);
+        }
+    }
+    let grid = Surface::from_field(&disk, nx, ny, f.dx, f.dy)?;
+    let note = format!(
+        "the {} surface is analytic in a run; here it is sampled at the nodes of a {nx} x {ny} grid of {:e} x {:e} m",
+        f.kind.name(),
+        f.dx,
+        f.dy
+    );
+    Ok((grid, Some(note)))
 }
 
 #[cfg(test)]

@@ -5,6 +5,8 @@ use hdi_hertz::HertzError;
 use hdi_ode::OdeError;
 use hdi_surface::SurfaceError;
 
+use crate::summary::PadId;
+
 /// What can stop a run before it starts or while it runs.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -56,14 +58,12 @@ pub enum SliderError {
     #[error("pad forces: {0}")]
     Forces(#[from] ForcesError),
     /// The pads' switching functions changed sign too often: the run chatters.
-    #[error(
-        "chattering at t = {t:e} s on pad {pad} ({function}): {count} events within {window:e} s"
-    )]
+    #[error("chattering at t = {t:e} s on {pad} ({function}): {count} events within {window:e} s")]
     Chattering {
         /// Time of the last event \[s\].
         t: f64,
-        /// Pad number, 1 to 3 (pad 1 is the trailing pad).
-        pad: usize,
+        /// The pad whose switching function crossed last.
+        pad: PadId,
         /// Which switching function: `lubricant surface`, `disk surface`, `rupture`.
         function: &'static str,
         /// Events counted in the window.
@@ -81,7 +81,7 @@ pub enum SliderError {
     },
     /// Any other failure of the integrator.
     #[error("integrator: {0}")]
-    Ode(OdeError),
+    Ode(#[source] OdeError),
 }
 
 impl SliderError {

@@ -54,33 +54,41 @@
 //!   Magn.: §II (eqs. 1–4), §IV (eq. 10), §V (the integration and initial state).
 //! - The project's `model.md`, which settles what the paper leaves open.
 
+#[cfg(feature = "config")]
+pub mod config;
 mod disk;
+mod disk_stats;
 mod error;
 mod modal;
 mod model;
 mod params;
+mod report;
 mod run;
 mod statics;
 mod summary;
 
-pub use disk::{Disk, MAX_GRID_NODES, build_disk, grid_size, smooth_size};
+pub use disk::{Disk, MAX_GRID_NODES, build_disk, disk_grid, grid_size, smooth_size};
+pub use disk_stats::{
+    AcfRow, DiskStats, Grid, Measured, Target, disk_stats, report_lags, target_acf,
+};
 pub use error::SliderError;
 pub use modal::{Linearised, Mode, ModeKind};
 pub use model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
 pub use params::{
-    AcfShape, ContactModel, ContactParams, DiskParams, EventLocator, InterpolationKind,
-    LubricantParams, Pad, Params, Policy, Rupture, SliderParams, SolverParams, Start, SurfaceKind,
-    SurfaceParams, SuspensionParams, TiltModel,
+    Acf, ContactModel, ContactParams, DiskParams, Interpolation, Locator, LubricantParams, Pad,
+    Params, Policy, RuptureCriterion, SliderParams, SolverParams, Start, SurfaceKind,
+    SurfaceParams, SuspensionParams, Tilt,
 };
+pub use report::{Column, PAD_COLUMNS, PadReport, RegimeFractions, RunReport, STATE_COLUMNS};
 pub use run::{Observer, Run, Simulation, initial_state, simulate};
 pub use statics::{
     Equilibrium, PadContact, equilibrium, hertz, load_shares, meniscus_force, pad_contacts,
     rigid_contact_forces,
 };
 pub use summary::{
-    EventCounts, PadSummary, REGIMES, Summary, Trajectory, Transition, Work, regime_index,
+    EventCounts, PadId, PadSummary, REGIMES, RegimeChange, Summary, Trajectory, Work, regime_index,
     regime_name,
 };
 
-/// The regimes of a pad, from [`hdi_forces`].
-pub use hdi_forces::Regime;
+/// The regimes of a pad and the transitions between them, from [`hdi_forces`].
+pub use hdi_forces::{Regime, Transition};

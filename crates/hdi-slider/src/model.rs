@@ -4,15 +4,13 @@ use std::cell::Cell;
 
 use nalgebra::SVector;
 
-use hdi_forces::{
-    ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime, RuptureCriterion, Tilt,
-};
+use hdi_forces::{ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime};
 use hdi_ode::System;
 use hdi_surface::HeightField;
 
 use crate::disk::Disk;
 use crate::error::SliderError;
-use crate::params::{ContactModel, Params, Rupture, TiltModel};
+use crate::params::{ContactModel, Params};
 use crate::statics::{PadContact, pad_contacts};
 
 /// The state y = (z, θ, φ, ż, θ̇, φ̇) \[m, rad, rad, m/s, rad/s, rad/s\].
@@ -105,17 +103,7 @@ impl<'d> Tripad<'d> {
         if let Some(phi0) = l.filling_angle {
             meniscus = meniscus.with_filling_angle(phi0)?;
         }
-        let kappa = params.disk.seek_speed.atan2(params.disk.velocity);
-        let tilt = match l.tilt {
-            TiltModel::Vertical => Tilt::Vertical,
-            TiltModel::ConvectedFoot => Tilt::ConvectedFoot {
-                speed: params.disk.velocity.hypot(params.disk.seek_speed),
-            },
-        };
-        let rupture = match l.rupture {
-            Rupture::Neck => RuptureCriterion::Neck,
-            Rupture::Lian => RuptureCriterion::Lian,
-        };
+        let velocity = [params.disk.velocity, params.disk.seek_speed];
         let law = |pc: &PadContact| -> Result<PadLaw, SliderError> {
             let contact = match c.law {
                 ContactModel::Linear => ContactLaw::Linear {
@@ -127,7 +115,7 @@ impl<'d> Tripad<'d> {
                 }
             };
             Ok(PadLaw::new(
-                meniscus, contact, c.friction, kappa, tilt, rupture,
+                meniscus, contact, c.friction, velocity, l.tilt, l.rupture,
             )?)
         };
         let laws = [law(&contacts[0])?, law(&contacts[1])?, law(&contacts[2])?];

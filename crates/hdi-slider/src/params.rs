@@ -1,11 +1,30 @@
 //! Every parameter of one simulation run, grouped as the paper's §II–V group them.
 //!
-//! Each group is a plain struct with public fields; [`Params::paper_baseline`] fills
-//! every field with the baseline of model.md §10, and [`Params::validate`] checks every
-//! field once, naming the first bad one. Fields are SI; each field's doc says its
-//! symbol, unit, valid range and where the baseline value comes from.
+//! Each group is a plain struct with public fields and a `Default` that is its part of
+//! the baseline of model.md §10 ([`Params::paper_baseline`]), so struct-update syntax
+//! changes a few fields and keeps the rest:
+//!
+//! ```
+//! use hdi_slider::{Params, SliderParams};
+//! let p = Params {
+//!     slider: SliderParams { mass: 0.5e-6, ..SliderParams::default() },
+//!     ..Params::default()
+//! };
+//! assert_eq!(p.slider.length, Params::paper_baseline().slider.length);
+//! ```
+//!
+//! [`Params::validate`] checks every field once, naming the first bad one. Fields are
+//! SI; each field's doc says its symbol, unit, baseline value (with its source) and
+//! valid range. These docs are also the comments that `hdi params` prints above each
+//! key of a config file (the `config` feature reads them at run time), so they are
+//! written for both readers: one text, which cannot drift from the code's values (a
+//! test reads each "Baseline" figure back against [`Params::paper_baseline`]).
 
 use std::path::PathBuf;
+
+pub use hdi_forces::{RuptureCriterion, Tilt};
+pub use hdi_ode::Locator;
+pub use hdi_surface::{Acf, Interpolation};
 
 use crate::error::SliderError;
 
@@ -51,26 +70,57 @@ pub struct Pad {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct SliderParams {
-    /// Slider mass m \[kg\]. Baseline 1.6 mg (AlTiC 1.25 × 1.0 × 0.3 mm, chosen);
-    /// study range 0.5–3 mg; valid: > 0.
+    /// Slider mass m \[kg\]. Baseline 1.6 mg (AlTiC 1.25 × 1.0 × 0.3 mm, chosen); study
+    /// range 0.5–3 mg; valid: > 0.
     pub mass: f64,
     /// Slider length a \[m\]. Baseline 1.25 mm (chosen); valid: > 0.
     pub length: f64,
     /// Slider width c \[m\]. Baseline 1.0 mm (chosen); valid: > 0.
     pub width: f64,
-    /// Pitch moment of inertia I_θ \[kg m²\]. `None` = m a²/3 (the paper's form, with its
-    /// units fixed: model.md §3); valid: > 0.
+    /// Pitch moment of inertia I_θ \[kg m²\]. Unset (`None`) = m a²/3, the paper's form
+    /// with its units fixed (model.md §3); valid: > 0.
     pub inertia_pitch: Option<f64>,
-    /// Roll moment of inertia I_φ \[kg m²\]. `None` = m c²/3 (model.md §3); valid: > 0.
+    /// Roll moment of inertia I_φ \[kg m²\]. Unset (`None`) = m c²/3 (model.md §3);
+    /// valid: > 0.
     pub inertia_roll: Option<f64>,
     /// Depth e of the pad bottoms below the CG \[m\]: the lever arm of friction.
     /// Baseline 0.152 mm (chosen); valid: >= 0.
     pub pad_depth: f64,
-    /// The three pads: pad 1 is the trailing pad (the head), pads 2 and 3 the leading
-    /// pads. Baseline (−0.50, 0), (+0.25, ±0.40) mm (chosen; centroid under the load).
-    /// Valid: finite, not collinear.
+    /// The three pads (x_i toward the leading edge, y_i across, from the CG) \[m\]: pad 1
+    /// is the trailing pad (the head), pads 2 and 3 lead. Baseline (−0.50, 0),
+    /// (+0.25, ±0.40) mm (chosen; centroid under the load). Valid: finite, not
+    /// collinear. One coordinate of a config: `slider.pads[0].x` (pad 1 is element 0).
     pub pads: [Pad; 3],
+}
+
+impl Default for SliderParams {
+    /// The baseline slider (model.md §10).
+    fn default() -> Self {
+        SliderParams {
+            mass: 1.6e-6,
+            length: 1.25e-3,
+            width: 1.0e-3,
+            inertia_pitch: None,
+            inertia_roll: None,
+            pad_depth: 0.152e-3,
+            pads: [
+                Pad {
+                    x: -0.50e-3,
+                    y: 0.0,
+                },
+                Pad {
+                    x: 0.25e-3,
+                    y: 0.40e-3,
+                },
+                Pad {
+                    x: 0.25e-3,
+                    y: -0.40e-3,
+                },
+            ],
+        }
+    }
 }
 
 impl SliderParams {
@@ -93,9 +143,10 @@ impl SliderParams {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct SuspensionParams {
-    /// Suspension load F \[N\], a constant preload toward the disk. Baseline 1 mN (paper);
-    /// study range 0.5–2 mN; valid: > 0.
+    /// Suspension load F \[N\], a constant preload toward the disk. Baseline 1 mN
+    /// (paper); study range 0.5–2 mN; valid: > 0.
     pub load: f64,
     /// Vertical stiffness k_s \[N/m\]. Baseline 20 N/m (chosen); valid: >= 0.
     pub stiffness: f64,
@@ -111,55 +162,66 @@ pub struct SuspensionParams {
     pub roll_damping: f64,
 }
 
-/// Which criterion ends a stretched meniscus bridge (model.md §6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum Rupture {
-    /// The toroidal meniscus's neck radius vanishes (the paper's criterion; default).
-    #[default]
-    Neck,
-    /// Lian et al. (1993): S_c = (1 + θ_c/2) V^{1/3}.
-    Lian,
-}
-
-/// The tilt ξ of a stretched bridge (model.md §6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum TiltModel {
-    /// ξ = 0: the bridge stays vertical (default; the paper gives no value).
-    #[default]
-    Vertical,
-    /// The bridge's foot is carried along by the disk: tan ξ = √(V² + U²)(t − t₀)/d.
-    ConvectedFoot,
+impl Default for SuspensionParams {
+    /// The baseline suspension (model.md §10).
+    fn default() -> Self {
+        SuspensionParams {
+            load: 1.0e-3,
+            stiffness: 20.0,
+            damping: 1.0e-4,
+            pitch_stiffness: 5.0e-5,
+            pitch_damping: 1.0e-10,
+            roll_stiffness: 5.0e-5,
+            roll_damping: 1.0e-10,
+        }
+    }
 }
 
 /// The lubricant film and its meniscus (paper §III, model.md §5–6).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct LubricantParams {
     /// Surface energy γ \[J/m²\]. Baseline 25 mJ/m² (paper); study range 10–50 mJ/m²;
     /// valid: >= 0.
     pub surface_energy: f64,
     /// Film thickness h \[m\]. Baseline 2 nm (chosen); study range 1–4 nm; valid: > 0.
     pub thickness: f64,
-    /// Contact angle θ_c \[rad\]. Baseline 0 (derived); valid: [0, π).
+    /// Contact angle θ_c \[rad\]. Baseline 0 rad (derived); valid: \[0, π).
     pub contact_angle: f64,
-    /// Filling angle φ₀ of the bridge at d = 0 \[rad\]. `None` = √(2h/R) (model.md §6);
-    /// valid: > 0.
+    /// Filling angle φ₀ of the bridge at d = 0 \[rad\]. Unset (`None`) = √(2h/R)
+    /// (model.md §6); valid: > 0.
     pub filling_angle: Option<f64>,
-    /// Rupture criterion of a stretched bridge. Baseline: the neck criterion.
-    pub rupture: Rupture,
-    /// Bridge tilt ξ. Baseline: vertical.
-    pub tilt: TiltModel,
+    /// Rupture criterion of a stretched bridge: "neck" (the toroidal meniscus's neck
+    /// radius vanishes, the paper's) or "lian" (Lian et al. 1993,
+    /// S_c = (1 + θ_c/2) V^{1/3}). Baseline: neck.
+    pub rupture: RuptureCriterion,
+    /// Bridge tilt ξ: "vertical" (ξ = 0; the paper gives no value) or "convected_foot"
+    /// (the bridge's foot is carried along by the disk, tan ξ = √(V² + U²)(t − t₀)/d).
+    /// Baseline: vertical.
+    pub tilt: Tilt,
+}
+
+impl Default for LubricantParams {
+    /// The baseline lubricant (model.md §10).
+    fn default() -> Self {
+        LubricantParams {
+            surface_energy: 25.0e-3,
+            thickness: 2.0e-9,
+            contact_angle: 0.0,
+            filling_angle: None,
+            rupture: RuptureCriterion::Neck,
+            tilt: Tilt::Vertical,
+        }
+    }
 }
 
 /// The law of the contact force between a pad and the disk (model.md §6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum ContactModel {
     /// The paper's eq. (7): F_c = k_d δ + c_d δ̇, k_d held at its static value (default).
     #[default]
@@ -172,48 +234,81 @@ pub enum ContactModel {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct ContactParams {
     /// Pad radius of curvature R \[m\]. Baseline 5 mm (derived from the paper's k_d);
     /// valid: > 0.
     pub pad_radius: f64,
-    /// Young's modulus of the slider E_s \[Pa\]. Baseline 385 GPa (AlTiC, paper); valid: > 0.
+    /// Young's modulus of the slider E_s \[Pa\]. Baseline 385 GPa (AlTiC, paper);
+    /// valid: > 0.
     pub slider_modulus: f64,
-    /// Poisson's ratio of the slider ν_s \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    /// Poisson's ratio of the slider ν_s \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5\].
     pub slider_poisson: f64,
-    /// Young's modulus of the disk E_d \[Pa\]. Baseline 70.4 GPa (glass, paper); valid: > 0.
+    /// Young's modulus of the disk E_d \[Pa\]. Baseline 70.4 GPa (glass, paper);
+    /// valid: > 0.
     pub disk_modulus: f64,
-    /// Poisson's ratio of the disk ν_d \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5].
+    /// Poisson's ratio of the disk ν_d \[-\]. Baseline 0.3 (paper); valid: (−1, 0.5\].
     pub disk_poisson: f64,
     /// Contact damping ratio ζ \[-\]; c_d = 2ζ√(k_d m_c/3) (model.md §7). Baseline 0.1
     /// (chosen); study range 0.01–0.5; valid: >= 0.
     pub damping_ratio: f64,
-    /// Mass m_c \[kg\] that the damping ratio refers to in c_d = 2ζ√(k_d m_c/3). `None` =
-    /// the slider's mass (model.md §7), so that c_d grows as √m; set it to hold the
-    /// contact damping c_d fixed while the mass varies (`docs/reproduction.md`).
-    /// Valid: > 0.
+    /// Mass m_c \[kg\] that the damping ratio refers to in c_d = 2ζ√(k_d m_c/3). Unset
+    /// (`None`) = the slider's mass (model.md §7), so that c_d grows as √m; set it to
+    /// hold c_d fixed while the mass varies (`docs/reproduction.md`); valid: > 0.
     pub damping_mass: Option<f64>,
     /// Friction coefficient μ \[-\]. Baseline 0.3 (chosen); valid: >= 0.
     pub friction: f64,
-    /// Contact force law. Baseline: linear (the paper's).
+    /// Contact force law: "linear" (the paper's eq. (7), F_c = k_d δ + c_d dδ/dt, k_d
+    /// held at its static value) or "hunt_crossley" (damping that vanishes with the
+    /// indentation). Baseline: linear.
     pub law: ContactModel,
+}
+
+impl Default for ContactParams {
+    /// The baseline contact (model.md §10).
+    fn default() -> Self {
+        ContactParams {
+            pad_radius: 5.0e-3,
+            slider_modulus: 385.0e9,
+            slider_poisson: 0.3,
+            disk_modulus: 70.4e9,
+            disk_poisson: 0.3,
+            damping_ratio: 0.1,
+            damping_mass: None,
+            friction: 0.3,
+            law: ContactModel::Linear,
+        }
+    }
 }
 
 /// The disk's motion under the slider (model.md §1).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct DiskParams {
     /// Disk velocity V \[m/s\] along −x under the slider. Baseline 10 m/s (chosen);
     /// study range 5–31 m/s; valid: > 0.
     pub velocity: f64,
-    /// Seek speed U \[m/s\] across the slider. Baseline 0 (chosen); valid: finite.
+    /// Seek speed U \[m/s\] across the slider. Baseline 0 m/s (chosen); valid: finite.
     pub seek_speed: f64,
+}
+
+impl Default for DiskParams {
+    /// The baseline disk motion (model.md §10).
+    fn default() -> Self {
+        DiskParams {
+            velocity: 10.0,
+            seek_speed: 0.0,
+        }
+    }
 }
 
 /// The kind of disk surface (model.md §4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum SurfaceKind {
     /// Gaussian random undulation by the moving-average method (default).
     #[default]
@@ -226,28 +321,17 @@ pub enum SurfaceKind {
     File,
 }
 
-/// Autocorrelation shape of a random surface (model.md §4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum AcfShape {
-    /// C(r) = σ² exp(−2.3 r/λ) (default).
-    #[default]
-    Exponential,
-    /// C(r) = σ² exp(−2.3 (r/λ)²).
-    Gaussian,
-}
-
-/// Interpolation of a height grid between its nodes (model.md §4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum InterpolationKind {
-    /// Bicubic Catmull-Rom, C¹ (default).
-    #[default]
-    CatmullRom,
-    /// Bilinear, C⁰: for comparison only (its slope jumps at every cell edge).
-    Bilinear,
+impl SurfaceKind {
+    /// The config name of the kind: `random`, `sinusoidal`, `flat`, `file`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            SurfaceKind::Random => "random",
+            SurfaceKind::Sinusoidal => "sinusoidal",
+            SurfaceKind::Flat => "flat",
+            SurfaceKind::File => "file",
+        }
+    }
 }
 
 /// The disk surface under the pads (paper §VI, model.md §4). One flat struct for every
@@ -256,38 +340,73 @@ pub enum InterpolationKind {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct SurfaceParams {
-    /// Kind of surface. Baseline: random.
+    /// Kind of surface: "random" (Gaussian, moving average), "sinusoidal"
+    /// (s = A sin(2π X/Λ), + an optional Y wave), "flat", or "file" (a `.npy` height
+    /// grid at `surface.path`). Baseline: random.
     pub kind: SurfaceKind,
-    /// rms σ of a random surface \[m\]. Baseline 1 nm (paper's range 0.25–2 nm); valid: > 0.
+    /// rms σ of a random surface \[m\]. Baseline 1 nm (paper's range 0.25–2 nm);
+    /// valid: > 0.
     pub rms: f64,
-    /// Nondimensional correlation length λ* = λ/Δx \[-\] of a random surface. Baseline 10
-    /// (paper; examples 4, 10, 80); valid: > 0.
+    /// Nondimensional correlation length λ* = λ/Δx \[-\] of a random surface. Baseline
+    /// 10 (paper; examples 4, 10, 80); valid: > 0.
     pub lambda_star: f64,
-    /// Autocorrelation shape of a random surface. Baseline: exponential.
-    pub acf: AcfShape,
-    /// Seed of a random surface (ChaCha8). Baseline 1.
+    /// Autocorrelation shape of a random surface: "exponential",
+    /// C(r) = σ² exp(−2.3 r/λ), or "gaussian", C(r) = σ² exp(−2.3 (r/λ)²). Baseline:
+    /// exponential.
+    pub acf: Acf,
+    /// Seed of a random surface (ChaCha8) \[-\]. Baseline 1; valid: an integer 0 to
+    /// 2^64 − 1.
     pub seed: u64,
     /// Amplitude A of a sinusoidal surface \[m\]. Baseline 1 nm; valid: >= 0.
     pub amplitude: f64,
     /// Wavelength Λ of a sinusoidal surface along X \[m\]. Baseline 100 µm; valid: > 0.
     pub wavelength: f64,
-    /// Amplitude of an optional sinusoid along Y \[m\]. Baseline 0; valid: >= 0.
+    /// Amplitude of an optional sinusoid along Y \[m\]. Baseline 0 m; valid: >= 0.
     pub amplitude_y: f64,
     /// Wavelength of the optional sinusoid along Y \[m\]. Baseline 100 µm; valid: > 0.
     pub wavelength_y: f64,
-    /// Path of a `.npy` height grid, shape (n_y, n_x), heights in m (kind `file`).
+    /// Path of a `.npy` height grid, shape (n_y, n_x), heights in m, as `hdi surface`
+    /// writes it (kind "file"; spacing from `surface.dx`, `surface.dy`). Unset
+    /// (`None`): none.
     pub path: Option<PathBuf>,
     /// Grid spacing Δx \[m\]. Baseline 2 µm (paper); valid: > 0.
     pub dx: f64,
     /// Grid spacing Δy \[m\]. Baseline 2 µm (paper); valid: > 0.
     pub dy: f64,
-    /// Grid columns n_x along X. `None` = sized from the run (model.md §9).
+    /// Grid columns n_x along X \[-\]. Unset (`None`) = sized from the run (model.md
+    /// §9); valid: >= 4.
     pub nx: Option<usize>,
-    /// Grid rows n_y along Y. `None` = sized from the run (model.md §9).
+    /// Grid rows n_y along Y \[-\]. Unset (`None`) = sized from the run (model.md §9);
+    /// valid: >= 4.
     pub ny: Option<usize>,
-    /// Interpolation between grid nodes. Baseline: Catmull-Rom.
-    pub interpolation: InterpolationKind,
+    /// Interpolation between grid nodes: "catmull_rom" (bicubic, C¹) or "bilinear"
+    /// (C⁰, for comparison only). Baseline: catmull_rom.
+    pub interpolation: Interpolation,
+}
+
+impl Default for SurfaceParams {
+    /// The baseline disk surface (model.md §10).
+    fn default() -> Self {
+        SurfaceParams {
+            kind: SurfaceKind::Random,
+            rms: 1.0e-9,
+            lambda_star: 10.0,
+            acf: Acf::Exponential,
+            seed: 1,
+            amplitude: 1.0e-9,
+            wavelength: 100.0e-6,
+            amplitude_y: 0.0,
+            wavelength_y: 100.0e-6,
+            path: None,
+            dx: 2.0e-6,
+            dy: 2.0e-6,
+            nx: None,
+            ny: None,
+            interpolation: Interpolation::CatmullRom,
+        }
+    }
 }
 
 /// How the integrator chooses its step (paper §V; model.md §8).
@@ -315,69 +434,92 @@ pub enum Start {
     Plane,
 }
 
-/// How an event's crossing time is found (model.md §8).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum EventLocator {
-    /// Halving the step (the paper's "the step is made smaller").
-    Bisection,
-    /// Illinois regula falsi on re-integrated steps (default: same point, fewer steps).
-    #[default]
-    Illinois,
-}
-
 /// Integration and output (paper §V, model.md §8–9).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "config", derive(documented::DocumentedFields))]
 pub struct SolverParams {
     /// Simulated duration T \[s\]. Baseline 0.8 ms; valid: > 0.
     pub duration: f64,
-    /// Settling time \[s\]: statistics are taken over (settle_time, duration]. Baseline
-    /// 0.3 ms (model.md §9); valid: [0, duration).
+    /// Settling time \[s\]: statistics are taken over (settle_time, duration\].
+    /// Baseline 0.3 ms (model.md §9); valid: \[0, duration).
     pub settle_time: f64,
     /// Output interval of the trajectory \[s\]. Baseline 10 ns; valid: > 0.
     pub output_interval: f64,
-    /// Step policy. Baseline: the paper's fixed steps.
+    /// Step policy: "paper" (the paper's fixed steps by regime, the reference) or
+    /// "adaptive" (error-controlled steps by step doubling, within `rtol` and the
+    /// `atol_*` below). Baseline: paper.
     pub policy: Policy,
-    /// Paper policy: step while every pad flies or dives \[s\]. Baseline 1e-9 s (paper §V).
+    /// Paper policy: step while every pad flies or dives \[s\]. Baseline 1e-9 s (paper
+    /// §V); valid: > 0.
     pub step_flying: f64,
-    /// Paper policy: step while any pad is in contact \[s\]. Baseline 1e-10 s (paper §V).
+    /// Paper policy: step while any pad is in contact \[s\]. Baseline 1e-10 s (paper
+    /// §V); valid: > 0.
     pub step_contact: f64,
-    /// Paper policy: step while any pad is jumping \[s\]. Baseline 2e-12 s (paper §V).
+    /// Paper policy: step while any pad is jumping \[s\]. Baseline 2e-12 s (paper §V);
+    /// valid: > 0.
     pub step_jumping: f64,
     /// Adaptive policy: relative tolerance of the local error \[-\]. Baseline 1e-11
     /// (tight enough to follow the paper's fixed steps through chaotic bouncing:
     /// `docs/performance.md`); valid: (0, 1).
     pub rtol: f64,
-    /// Adaptive policy: absolute tolerance of z \[m\] (and of the pad heights that θ and φ
-    /// move, scaled by the slider's half length and width). Baseline 1e-18 m (a
+    /// Adaptive policy: absolute tolerance of z \[m\] (and of the pad heights that θ
+    /// and φ move, scaled by the slider's half length and width). Baseline 1e-18 m (a
     /// billionth of a nm, to go with `rtol` on nm-scale heights); valid: > 0.
     pub atol_position: f64,
-    /// Adaptive policy: absolute tolerance of ż \[m/s\] (scaled like `atol_position` for
-    /// the rates of θ and φ). Baseline 1e-12 m/s; valid: > 0.
+    /// Adaptive policy: absolute tolerance of dz/dt \[m/s\] (scaled like
+    /// `atol_position` for the rates of θ and φ). Baseline 1e-12 m/s; valid: > 0.
     pub atol_velocity: f64,
     /// Adaptive policy: largest step \[s\]. Baseline 1e-7 s; valid: > 0.
     pub max_step: f64,
     /// Adaptive policy: land steps on the grid's cell edges under each pad, where the
-    /// interpolant's second derivative jumps (issue 9). Baseline: true.
+    /// interpolant's second derivative jumps (`docs/performance.md`). Baseline: true.
     pub land_on_cells: bool,
     /// Event time tolerance, relative to the current step \[-\]. Baseline 1e-6
     /// (model.md §8); valid: (0, 0.5).
     pub event_tolerance: f64,
-    /// Event locator. Baseline: Illinois.
-    pub locator: EventLocator,
-    /// Chattering guard: most events allowed inside `chatter_window`. Baseline 200.
+    /// Event locator: "illinois" (regula falsi on re-integrated steps) or "bisection"
+    /// (halving the step, the paper's). Baseline: illinois.
+    pub locator: Locator,
+    /// Chattering guard: most events allowed inside `chatter_window` \[-\]. Baseline
+    /// 200; valid: >= 1.
     pub chatter_max_events: usize,
     /// Chattering guard window \[s\]. Baseline 1 ns (model.md §8); valid: > 0.
     pub chatter_window: f64,
-    /// Initial condition. Baseline: the paper's.
+    /// Initial condition: "paper" (level slider at rest, the pad over the highest disk
+    /// point exactly on the disk) or "plane" (every pad on the local disk at its static
+    /// indentation, at rest). Baseline: paper.
     pub start: Start,
 }
 
-/// Everything one run needs (model.md §10).
-#[derive(Debug, Clone, PartialEq)]
+impl Default for SolverParams {
+    /// The baseline integration and output (model.md §8–10).
+    fn default() -> Self {
+        SolverParams {
+            duration: 0.8e-3,
+            settle_time: 0.3e-3,
+            output_interval: 10.0e-9,
+            policy: Policy::Paper,
+            step_flying: 1.0e-9,
+            step_contact: 1.0e-10,
+            step_jumping: 2.0e-12,
+            rtol: 1.0e-11,
+            atol_position: 1.0e-18,
+            atol_velocity: 1.0e-12,
+            max_step: 1.0e-7,
+            land_on_cells: true,
+            event_tolerance: 1.0e-6,
+            locator: Locator::Illinois,
+            chatter_max_events: 200,
+            chatter_window: 1.0e-9,
+            start: Start::Paper,
+        }
+    }
+}
+
+/// Everything one run needs (model.md §10). `Default` is the baseline.
+#[derive(Debug, Clone, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Params {
@@ -397,109 +539,13 @@ pub struct Params {
     pub solver: SolverParams,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Self::paper_baseline()
-    }
-}
-
 impl Params {
     /// The baseline of model.md §10: the paper's values where it prints them, the rest
-    /// chosen for a c. 2000 pico-size tripad slider.
+    /// chosen for a c. 2000 pico-size tripad slider. The same as `Params::default()`,
+    /// group by group.
     #[must_use]
     pub fn paper_baseline() -> Self {
-        Params {
-            slider: SliderParams {
-                mass: 1.6e-6,
-                length: 1.25e-3,
-                width: 1.0e-3,
-                inertia_pitch: None,
-                inertia_roll: None,
-                pad_depth: 0.152e-3,
-                pads: [
-                    Pad {
-                        x: -0.50e-3,
-                        y: 0.0,
-                    },
-                    Pad {
-                        x: 0.25e-3,
-                        y: 0.40e-3,
-                    },
-                    Pad {
-                        x: 0.25e-3,
-                        y: -0.40e-3,
-                    },
-                ],
-            },
-            suspension: SuspensionParams {
-                load: 1.0e-3,
-                stiffness: 20.0,
-                damping: 1.0e-4,
-                pitch_stiffness: 5.0e-5,
-                pitch_damping: 1.0e-10,
-                roll_stiffness: 5.0e-5,
-                roll_damping: 1.0e-10,
-            },
-            lubricant: LubricantParams {
-                surface_energy: 25.0e-3,
-                thickness: 2.0e-9,
-                contact_angle: 0.0,
-                filling_angle: None,
-                rupture: Rupture::Neck,
-                tilt: TiltModel::Vertical,
-            },
-            contact: ContactParams {
-                pad_radius: 5.0e-3,
-                slider_modulus: 385.0e9,
-                slider_poisson: 0.3,
-                disk_modulus: 70.4e9,
-                disk_poisson: 0.3,
-                damping_ratio: 0.1,
-                damping_mass: None,
-                friction: 0.3,
-                law: ContactModel::Linear,
-            },
-            disk: DiskParams {
-                velocity: 10.0,
-                seek_speed: 0.0,
-            },
-            surface: SurfaceParams {
-                kind: SurfaceKind::Random,
-                rms: 1.0e-9,
-                lambda_star: 10.0,
-                acf: AcfShape::Exponential,
-                seed: 1,
-                amplitude: 1.0e-9,
-                wavelength: 100.0e-6,
-                amplitude_y: 0.0,
-                wavelength_y: 100.0e-6,
-                path: None,
-                dx: 2.0e-6,
-                dy: 2.0e-6,
-                nx: None,
-                ny: None,
-                interpolation: InterpolationKind::CatmullRom,
-            },
-            solver: SolverParams {
-                duration: 0.8e-3,
-                settle_time: 0.3e-3,
-                output_interval: 10.0e-9,
-                policy: Policy::Paper,
-                step_flying: 1.0e-9,
-                step_contact: 1.0e-10,
-                step_jumping: 2.0e-12,
-                rtol: 1.0e-11,
-                atol_position: 1.0e-18,
-                atol_velocity: 1.0e-12,
-                max_step: 1.0e-7,
-                land_on_cells: true,
-                event_tolerance: 1.0e-6,
-                locator: EventLocator::Illinois,
-                chatter_max_events: 200,
-                chatter_window: 1.0e-9,
-                start: Start::Paper,
-            },
-        }
+        Params::default()
     }
 
     /// A named calibration beside the baseline (issue 8; `docs/reproduction.md` gives

@@ -3,17 +3,17 @@
 
 use hdi_forces::Regime;
 use hdi_ode::{
-    AdaptiveOptions, GillForm, Locator, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
+    AdaptiveOptions, GillForm, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
 };
 use hdi_surface::HeightField;
 
 use crate::disk::{Disk, build_disk, grid_size};
 use crate::error::SliderError;
 use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
-use crate::params::{ContactModel, EventLocator, Params, Policy, Start, SurfaceKind};
+use crate::params::{ContactModel, Params, Policy, Start, SurfaceKind};
 use crate::statics::{equilibrium, solve3};
 use crate::summary::{
-    EventCounts, PadSummary, Summary, Trajectory, Transition, Work, regime_index,
+    EventCounts, PadId, PadSummary, RegimeChange, Summary, Trajectory, Work, regime_index,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -26,8 +26,8 @@ pub trait Observer {
         let _ = (t0, t1, y, regimes);
     }
     /// A regime change of one pad.
-    fn on_transition(&mut self, transition: &Transition) {
-        let _ = transition;
+    fn on_regime_change(&mut self, change: &RegimeChange) {
+        let _ = change;
     }
 }
 
@@ -42,7 +42,7 @@ pub struct Run {
     /// The state and pad quantities at the output interval.
     pub trajectory: Trajectory,
     /// Every regime change of every pad, over the whole run.
-    pub transitions: Vec<Transition>,
+    pub regime_changes: Vec<RegimeChange>,
 }
 
 /// A configured simulation: validated parameters and the disk built from them. Reuse it
@@ -303,10 +303,7 @@ impl<'a> Runner<'a> {
             }
         };
         StepperOptions {
-            locator: match v.locator {
-                EventLocator::Bisection => Locator::Bisection,
-                EventLocator::Illinois => Locator::Illinois,
-            },
+            locator: v.locator,
             event_time_tol: v.event_tolerance,
             chatter_max_events: v.chatter_max_events,
             chatter_window: v.chatter_window,
@@ -364,7 +361,7 @@ impl<'a> Runner<'a> {
                 window,
             } => SliderError::Chattering {
                 t,
-                pad: index / EVENTS_PER_PAD + 1,
+                pad: PadId::from_index(index / EVENTS_PER_PAD).unwrap_or(PadId::ALL[0]),
                 function: EVENT_NAMES[index % EVENTS_PER_PAD],
                 count,
                 window,
@@ -497,7 +494,7 @@ impl<'a> Runner<'a> {
             }
             traj.regime[i].reserve(n_out);
         }
-        let mut transitions = Vec::new();
+        let mut regime_changes = Vec::new();
         self.sample(&mut traj, 0.0, &y0);
         let mut next_out = 1usize;
 
@@ -567,17 +564,17 @@ impl<'a> Runner<'a> {
                 let changes = self.sys.settle_regimes(t1, &y1);
                 for (pad, (from, to)) in changes.into_iter().enumerate() {
                     if from != to {
-                        let tr = Transition {
+                        let change = RegimeChange {
                             t: t1,
-                            pad,
+                            pad: PadId::ALL[pad],
                             from,
                             to,
                         };
                         if t1 >= settle {
                             win.pads[pad].events.record(from, to);
                         }
-                        observer.on_transition(&tr);
-                        transitions.push(tr);
+                        observer.on_regime_change(&change);
+                        regime_changes.push(change);
                     }
                 }
                 stepper.refresh_events(&self.sys);
@@ -628,7 +625,7 @@ impl<'a> Runner<'a> {
         Ok(Run {
             summary,
             trajectory: traj,
-            transitions,
+            regime_changes,
         })
     }
 }

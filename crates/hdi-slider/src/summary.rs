@@ -1,8 +1,74 @@
 //! What a run reports: its summary, its trajectory, its regime changes.
 
-use hdi_forces::Regime;
+use std::fmt;
+
+use hdi_forces::{Regime, Transition};
 
 use crate::params::Params;
+
+/// A pad of the tripod, named by its number 1 to 3, as the paper numbers them: pad 1 is
+/// the trailing pad (the head), pads 2 and 3 the leading pads.
+///
+/// This is the one numbering of pads in everything a user reads: errors, regime
+/// changes, the columns of `trajectory.csv` (`gap1_m`) and `summary.json` (`"pad": 1`).
+/// Arrays of the three pads' values are indexed from 0 in the same order
+/// (`summary.pads[0]` is pad 1): [`PadId::index`] goes from one to the other.
+///
+/// ```
+/// use hdi_slider::PadId;
+/// let head = PadId::new(1).unwrap();
+/// assert_eq!((head.number(), head.index()), (1, 0));
+/// assert_eq!(head.to_string(), "pad 1");
+/// assert_eq!(PadId::from_index(2), PadId::new(3));
+/// assert!(PadId::new(0).is_none() && PadId::new(4).is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(into = "usize"))]
+pub struct PadId(u8);
+
+impl PadId {
+    /// The three pads in order: pad 1, 2, 3.
+    pub const ALL: [PadId; 3] = [PadId(1), PadId(2), PadId(3)];
+
+    /// Pad `number` (1 to 3), `None` outside that range.
+    #[must_use]
+    pub fn new(number: usize) -> Option<PadId> {
+        (1..=3).contains(&number).then_some(PadId(number as u8))
+    }
+
+    /// The pad at `index` (0 to 2) of an array of the three pads.
+    #[must_use]
+    pub fn from_index(index: usize) -> Option<PadId> {
+        PadId::new(index.wrapping_add(1))
+    }
+
+    /// The pad's number, 1 to 3.
+    #[must_use]
+    pub fn number(self) -> usize {
+        usize::from(self.0)
+    }
+
+    /// The pad's index in arrays of the three pads, 0 to 2.
+    #[must_use]
+    pub fn index(self) -> usize {
+        self.number() - 1
+    }
+}
+
+impl From<PadId> for usize {
+    /// The pad's number, 1 to 3.
+    fn from(pad: PadId) -> usize {
+        pad.number()
+    }
+}
+
+impl fmt::Display for PadId {
+    /// `pad 1`, `pad 2`, `pad 3`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "pad {}", self.0)
+    }
+}
 
 /// Index of a regime in per-regime arrays: flying, diving, contacting, jumping.
 #[must_use]
@@ -29,7 +95,9 @@ pub fn regime_name(r: Regime) -> &'static str {
     ["flying", "diving", "contacting", "jumping"][regime_index(r)]
 }
 
-/// How often each kind of regime change happened to one pad (model.md §5).
+/// How often each [`Transition`] happened to one pad (model.md §5), counted by the one
+/// rule of [`Transition::path`]: a change that skips a regime counts every transition
+/// it implies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct EventCounts {
@@ -48,35 +116,27 @@ pub struct EventCounts {
 }
 
 impl EventCounts {
-    /// Counts the change `from → to`.
+    /// Counts one transition.
+    pub fn count(&mut self, t: Transition) {
+        let slot = match t {
+            Transition::BridgeFormed => &mut self.bridge_formed,
+            Transition::TouchedDisk => &mut self.touched_disk,
+            Transition::LeftDisk => &mut self.left_disk,
+            Transition::LeftFilm => &mut self.left_film,
+            Transition::ReenteredFilm => &mut self.reentered_film,
+            Transition::BridgeRuptured => &mut self.bridge_ruptured,
+        };
+        *slot += 1;
+    }
+
+    /// Counts the change `from → to`: each transition of [`Transition::path`].
     pub fn record(&mut self, from: Regime, to: Regime) {
-        use Regime::{Contacting, Diving, Flying, Jumping};
-        match (from, to) {
-            (Flying, Diving) => self.bridge_formed += 1,
-            (Diving, Contacting) => self.touched_disk += 1,
-            (Contacting, Diving) => self.left_disk += 1,
-            (Diving, Jumping) => self.left_film += 1,
-            (Jumping, Diving) => self.reentered_film += 1,
-            (Jumping, Flying) => self.bridge_ruptured += 1,
-            // A landing may carry a pad across two boundaries at once when they are
-            // closer than the event tolerance; count both halves.
-            (Flying, Contacting) => {
-                self.bridge_formed += 1;
-                self.touched_disk += 1;
-            }
-            (Contacting, Jumping) => {
-                self.left_disk += 1;
-                self.left_film += 1;
-            }
-            (Jumping, Contacting) => {
-                self.reentered_film += 1;
-                self.touched_disk += 1;
-            }
-            _ => {}
+        for &t in Transition::path(from, to) {
+            self.count(t);
         }
     }
 
-    /// All regime changes counted.
+    /// All transitions counted.
     #[must_use]
     pub fn total(&self) -> u64 {
         self.bridge_formed
@@ -153,17 +213,26 @@ pub struct Summary {
     pub params: Params,
 }
 
-/// One regime change of one pad.
+/// One change of one pad's regime, at an event of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Transition {
+pub struct RegimeChange {
     /// Time of the change \[s\].
     pub t: f64,
-    /// Pad, 0-based (0 is the trailing pad 1).
-    pub pad: usize,
+    /// The pad.
+    pub pad: PadId,
     /// Regime before.
     pub from: Regime,
     /// Regime after.
     pub to: Regime,
+}
+
+impl RegimeChange {
+    /// The transitions the change is made of ([`Transition::path`]): one, or more when
+    /// the landing carried the pad across several boundaries at once.
+    #[must_use]
+    pub fn transitions(&self) -> &'static [Transition] {
+        Transition::path(self.from, self.to)
+    }
 }
 
 /// The trajectory sampled at the output interval; column-wise.

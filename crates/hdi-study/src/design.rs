@@ -5,12 +5,12 @@ use crate::{Baseline, Factor, StudyError, run_seed};
 use rand::seq::SliceRandom;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// One run of a study: its index, its surface seed, and the factors it sets
 /// away from the baseline.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RunSpec {
     /// Position in the design, from 0; the key of `runs.csv`.
     pub index: usize,
@@ -73,8 +73,12 @@ impl RunSpec {
 /// ranges = { mass = [0.3, 3] }         # optional, default model.md §10
 /// sample_seed = 11                     # optional, default `seed`
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)
+)]
 pub enum Design {
     /// A factor over its levels, optionally crossed with a second factor's
     /// levels, the others at the baseline (paper Figs. 8–11).
@@ -86,16 +90,16 @@ pub enum Design {
         /// Its levels, display units.
         levels: Vec<f64>,
         /// The second factor (one line each of its levels).
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         by: Option<Factor>,
         /// The second factor's levels, display units.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         by_levels: Vec<f64>,
         /// Runs (seeds) per point, ≥ 1; default 1.
-        #[serde(default = "one")]
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         replicates: usize,
         /// Factors set away from the baseline in every run, display units.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         fixed: BTreeMap<Factor, f64>,
     },
     /// Every combination of the given factors' levels.
@@ -105,10 +109,10 @@ pub enum Design {
         /// Levels of each factor, display units.
         levels: BTreeMap<Factor, Vec<f64>>,
         /// Runs (seeds) per point, ≥ 1; default 1.
-        #[serde(default = "one")]
+        #[cfg_attr(feature = "serde", serde(default = "one"))]
         replicates: usize,
         /// Factors set away from the baseline in every run, display units.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         fixed: BTreeMap<Factor, f64>,
     },
     /// A Latin hypercube in the logarithms of the factors' ranges.
@@ -118,30 +122,33 @@ pub enum Design {
         /// Number of runs, ≥ 2.
         runs: usize,
         /// The factors sampled; default all eight.
-        #[serde(default = "all_factors")]
+        #[cfg_attr(feature = "serde", serde(default = "all_factors"))]
         factors: Vec<Factor>,
         /// Ranges that replace model.md §10's, display units `[low, high]`.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         ranges: BTreeMap<Factor, [f64; 2]>,
         /// Seed of the sampling; default the study seed.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         sample_seed: Option<u64>,
         /// Factors set away from the baseline in every run, display units.
-        #[serde(default)]
+        #[cfg_attr(feature = "serde", serde(default))]
         fixed: BTreeMap<Factor, f64>,
     },
 }
 
+#[cfg(feature = "serde")]
 fn one() -> usize {
     1
 }
 
+#[cfg(feature = "serde")]
 fn all_factors() -> Vec<Factor> {
     Factor::ALL.to_vec()
 }
 
 /// The `[design]` table of a study config, the rest ignored.
-#[derive(Deserialize)]
+#[cfg(feature = "config")]
+#[derive(serde::Deserialize)]
 struct DesignTable {
     design: Design,
 }
@@ -154,6 +161,7 @@ impl Design {
     ///
     /// [`StudyError::ConfigParse`] for TOML that does not parse or a `[design]`
     /// with an unknown key, kind or factor; the message names key and line.
+    #[cfg(feature = "config")]
     pub fn from_toml_str(s: &str) -> Result<Design, StudyError> {
         toml::from_str::<DesignTable>(s)
             .map(|t| t.design)

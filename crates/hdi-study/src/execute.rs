@@ -4,14 +4,31 @@
 use crate::atomic::write_atomic;
 use crate::record::{RUNS_CSV, dedup, read_runs_tolerant, to_cells, write_runs};
 use crate::{Baseline, Factor, Outcome, RunRecord, RunSpec, Shard, StudyError};
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::fs::OpenOptions;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
+
+/// Sees a study's runs as they finish, from the threads that ran them: a progress bar,
+/// a log, a live plot. Every method has an empty default; `()` is the observer that
+/// sees nothing.
+pub trait StudyObserver: Sync {
+    /// Before the first run: `total` runs in the shard, `done` of them already in
+    /// `runs.csv` (they will not run again).
+    fn on_start(&self, total: usize, done: usize) {
+        let _ = (total, done);
+    }
+    /// A run finished (or failed: [`RunRecord::result`] says) and is in `runs.csv`.
+    fn on_run(&self, record: &RunRecord) {
+        let _ = record;
+    }
+    /// After the last run of this call.
+    fn on_finish(&self) {}
+}
+
+impl StudyObserver for () {}
 
 /// What a call of [`run_study`] did.
 #[derive(Debug, Clone, PartialEq)]
@@ -42,8 +59,7 @@ pub struct StudySummary {
 ///   first to retry them).
 /// - `baseline` fills in the factors a run does not set, for the CSV.
 /// - `threads`: the size of the thread pool (`None`: one per core).
-/// - `progress`: an `indicatif` bar on stderr (hidden anyway when stderr is
-///   not a terminal).
+/// - `observer`: sees every run as it finishes ([`StudyObserver`]; `&()` for none).
 ///
 /// Resuming: rows already in `runs.csv` are checked against `runs` (same seed
 /// and factor values) and skipped; a truncated last line (a kill while
@@ -61,7 +77,7 @@ pub fn run_study(
     out_dir: &Path,
     shard: Shard,
     threads: Option<usize>,
-    progress: bool,
+    observer: &dyn StudyObserver,
     baseline: &Baseline,
     f: impl Fn(&RunSpec) -> Result<Outcome, String> + Sync,
 ) -> Result<StudySummary, StudyError> {
@@ -90,8 +106,7 @@ pub fn run_study(
         .open(&path)
         .map_err(|e| StudyError::io(&path, e))?;
     let writer = Mutex::new(csv::Writer::from_writer(file));
-    let bar = progress_bar(progress, shard_runs.len(), shard_runs.len() - pending.len());
-    let failed_now = AtomicUsize::new(0);
+    observer.on_start(shard_runs.len(), shard_runs.len() - pending.len());
     let new_records = Mutex::new(Vec::with_capacity(pending.len()));
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
@@ -122,19 +137,15 @@ pub fn run_study(
                     w.write_record(to_cells(&record)).map_err(io_err)?;
                     w.flush().map_err(|e| StudyError::io(&path, e))?;
                 }
-                if record.result.is_err() {
-                    let n = failed_now.fetch_add(1, Ordering::Relaxed) + 1;
-                    bar.set_message(format!("{n} failed"));
-                }
+                observer.on_run(&record);
                 new_records
                     .lock()
                     .unwrap_or_else(std::sync::PoisonError::into_inner)
                     .push(record);
-                bar.inc(1);
                 Ok(())
             })
     })?;
-    bar.finish();
+    observer.on_finish();
     drop(writer);
 
     let ran = pending.len();
@@ -192,22 +203,6 @@ fn check_against_design(
         }
     }
     Ok(())
-}
-
-fn progress_bar(show: bool, len: usize, done: usize) -> ProgressBar {
-    if !show {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(len as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{wide_bar}] {pos}/{len} runs, eta {eta} {msg}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar.set_position(done as u64);
-    bar.reset_eta();
-    bar
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {

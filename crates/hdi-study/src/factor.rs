@@ -2,7 +2,6 @@
 //! the baseline they vary from.
 
 use crate::{Response, StudyError};
-use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
@@ -11,8 +10,9 @@ use std::str::FromStr;
 /// Values are SI on plain `f64`; [`Factor::from_display`] and
 /// [`Factor::to_display`] convert from and to the
 /// units of the paper's figures and of design configs (nm, mg, mN, mJ/m²).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Factor {
     /// x1: rms of the undulation σ \[m\].
     Rms,
@@ -240,7 +240,8 @@ impl FromStr for Factor {
 
 /// The values of the eight factors that a run does not set (SI, one a
 /// factor), supplied by whoever turns a run into a simulation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Baseline {
     values: [f64; 8],
 }
@@ -314,8 +315,11 @@ mod tests {
         for (i, f) in Factor::ALL.into_iter().enumerate() {
             assert_eq!(f.index(), i);
             assert_eq!(f.name().parse::<Factor>().unwrap(), f);
-            let json = serde_json::to_string(&f).unwrap();
-            assert_eq!(json, format!("\"{}\"", f.name()));
+            #[cfg(feature = "serde")]
+            assert_eq!(
+                serde_json::to_string(&f).unwrap(),
+                format!("\"{}\"", f.name())
+            );
         }
         assert!("sigma".parse::<Factor>().is_err());
     }

@@ -33,7 +33,7 @@
 //! assert_eq!(runs.len(), 6);
 //! let baseline = Baseline::model();
 //! let dir = tempfile::tempdir().unwrap();
-//! let summary = run_study(&runs, dir.path(), Shard::ALL, Some(2), false, &baseline, |run| {
+//! let summary = run_study(&runs, dir.path(), Shard::ALL, Some(2), &(), &baseline, |run| {
 //!     let sigma = run.value(Factor::Rms, &baseline);
 //!     let lambda = run.value(Factor::LambdaStar, &baseline);
 //!     Ok(Outcome {
@@ -85,6 +85,7 @@ mod design;
 mod error;
 mod execute;
 mod factor;
+#[cfg(feature = "plot")]
 mod plot;
 mod record;
 mod regression;
@@ -96,8 +97,9 @@ mod table;
 
 pub use design::{Design, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
-pub use execute::{StudySummary, run_study};
+pub use execute::{StudyObserver, StudySummary, run_study};
 pub use factor::{Baseline, Factor};
+#[cfg(feature = "plot")]
 pub use plot::{OneFactorPlot, plot_coefficients, plot_one_factor};
 pub use record::{
     Outcome, RUNS_CSV, RunRecord, forget_failed, header, merge, read_runs, write_runs,

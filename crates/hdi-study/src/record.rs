@@ -3,7 +3,6 @@
 
 use crate::atomic::write_atomic;
 use crate::{Factor, StudyError};
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -11,7 +10,8 @@ use std::path::{Path, PathBuf};
 pub const RUNS_CSV: &str = "runs.csv";
 
 /// What one simulation reports to the study.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Outcome {
     /// Maximum bouncing height of pad 1, z1max = max_t g_1(t) \[m\]; negative
     /// when the pad never left the disk (model.md §9).
@@ -27,7 +27,8 @@ pub struct Outcome {
 }
 
 /// One row of `runs.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RunRecord {
     /// The run's index in its design.
     pub index: usize,

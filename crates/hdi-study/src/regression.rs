@@ -2,10 +2,10 @@
 
 use crate::{Factor, Response, RunRecord, StudyError};
 use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
 
 /// Which runs enter the fit (model.md §11).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Filter {
     /// Lower bound on z1max, exclusive \[m\]; default 0 (the logarithm needs a
     /// positive height: a pad that never left the disk has z1max ≤ 0).
@@ -24,7 +24,8 @@ impl Default for Filter {
 }
 
 /// How many runs the filter left out, and why.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Exclusions {
     /// Runs that failed.
     pub failed: usize,
@@ -35,7 +36,8 @@ pub struct Exclusions {
 }
 
 /// One fitted exponent `a_i` of `log y = a_0 + Σ a_i log x_i`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Coefficient {
     /// The factor `x_i`.
     pub factor: Factor,
@@ -51,7 +53,8 @@ pub struct Coefficient {
 }
 
 /// A factor left out of the fit because it did not vary over the runs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Dropped {
     /// The factor.
     pub factor: Factor,
@@ -63,7 +66,8 @@ pub struct Dropped {
 
 /// The least-squares fit of `ln y = a_0 + Σ a_i ln x_i` (paper eq. 13) for one
 /// response, with `x_i` in SI.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Regression {
     /// The response `y`.
     pub response: Response,

@@ -1,11 +1,11 @@
 //! The two responses of the regression (model.md §11).
 
-use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// A response `y_k` of the paper's regression (paper §VII).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Response {
     /// y1: maximum bouncing height of pad 1, z1max = max_t g_1(t) \[m\].
     Z1max,

@@ -2,12 +2,12 @@
 
 use crate::atomic::write_atomic;
 use crate::{Factor, Filter, Regression, Response, RunRecord, StudyError, regress};
-use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// The paper's Table I, ours: the fits of both responses over the same runs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TableOne {
     /// The runs fitted.
     pub filter: Filter,
@@ -48,6 +48,7 @@ impl TableOne {
     /// # Errors
     ///
     /// [`StudyError::Io`] with the path.
+    #[cfg(feature = "serde")]
     pub fn write_json(&self, path: &Path) -> Result<(), StudyError> {
         let mut text = serde_json::to_string_pretty(self)
             .map_err(|e| StudyError::io(path, std::io::Error::other(e)))?;

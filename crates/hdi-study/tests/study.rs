@@ -104,7 +104,7 @@ fn results_do_not_depend_on_the_thread_count() {
         one.path(),
         Shard::ALL,
         Some(1),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -114,7 +114,7 @@ fn results_do_not_depend_on_the_thread_count() {
         two.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -138,7 +138,7 @@ fn a_killed_study_resumes_and_ends_with_every_run_once() {
         dir.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -151,7 +151,7 @@ fn a_killed_study_resumes_and_ends_with_every_run_once() {
 
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let f = synthetic(&b);
-    let second = run_study(&runs, dir.path(), Shard::ALL, Some(2), false, &b, |r| {
+    let second = run_study(&runs, dir.path(), Shard::ALL, Some(2), &(), &b, |r| {
         calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         f(r)
     })
@@ -167,7 +167,7 @@ fn a_killed_study_resumes_and_ends_with_every_run_once() {
     );
 
     // A third call has nothing to do.
-    let third = run_study(&runs, dir.path(), Shard::ALL, None, false, &b, |_| {
+    let third = run_study(&runs, dir.path(), Shard::ALL, None, &(), &b, |_| {
         Err("must not run".into())
     })
     .unwrap();
@@ -180,7 +180,7 @@ fn a_killed_study_resumes_and_ends_with_every_run_once() {
         fresh.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -198,7 +198,7 @@ fn shards_merged_equal_the_unsharded_study() {
         whole_dir.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -212,7 +212,7 @@ fn shards_merged_equal_the_unsharded_study() {
             &d,
             Shard::new(k, 3).unwrap(),
             Some(1),
-            false,
+            &(),
             &b,
             synthetic(&b),
         )
@@ -251,7 +251,7 @@ fn failed_runs_are_recorded_skipped_and_can_be_retried() {
         5 => panic!("pad 2 fell through the disk"),
         _ => f(r),
     };
-    let s = run_study(&runs, dir.path(), Shard::ALL, Some(2), false, &b, flaky).unwrap();
+    let s = run_study(&runs, dir.path(), Shard::ALL, Some(2), &(), &b, flaky).unwrap();
     assert_eq!((s.ok, s.failed), (runs.len() - 2, 2));
     let rec = read_runs(&dir.path().join(RUNS_CSV)).unwrap();
     assert_eq!(
@@ -274,7 +274,7 @@ fn failed_runs_are_recorded_skipped_and_can_be_retried() {
         dir.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -287,7 +287,7 @@ fn failed_runs_are_recorded_skipped_and_can_be_retried() {
         dir.path(),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -304,7 +304,7 @@ fn another_designs_directory_is_refused() {
         dir.path(),
         Shard::ALL,
         Some(1),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -315,7 +315,7 @@ fn another_designs_directory_is_refused() {
         dir.path(),
         Shard::ALL,
         Some(1),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -338,7 +338,7 @@ fn another_designs_directory_is_refused() {
         dir.path(),
         Shard::ALL,
         Some(1),
-        false,
+        &(),
         &heavy,
         synthetic(&heavy),
     )
@@ -358,7 +358,7 @@ fn outputs_are_written() {
         &dir.path().join("lhs"),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )
@@ -388,7 +388,7 @@ fn outputs_are_written() {
         &dir.path().join("grid"),
         Shard::ALL,
         Some(2),
-        false,
+        &(),
         &b,
         synthetic(&b),
     )

@@ -7,6 +7,8 @@ pub const DECAY: f64 = 2.3;
 /// Shape of the autocorrelation C(r) of a homogeneous isotropic random
 /// surface, r = |lag|.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[non_exhaustive]
 pub enum Acf {
     /// C(r) = σ² exp(−2.3 r/λ) (model.md §4). The default.

@@ -3,6 +3,8 @@
 
 /// How a [`Surface`](crate::Surface) is interpolated between its nodes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[non_exhaustive]
 pub enum Interpolation {
     /// Bicubic Catmull-Rom: Keys' cubic convolution with a = −1/2, separable,

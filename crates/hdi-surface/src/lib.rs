@@ -75,6 +75,7 @@ mod moving_average;
 mod npy;
 mod patir;
 mod provenance;
+mod sampled;
 mod sinusoid;
 pub mod stats;
 mod surface;

@@ -64,6 +64,52 @@ impl Sinusoid {
     fn has_y_wave(&self) -> bool {
         self.amplitude_y != 0.0
     }
+
+    /// Variance of the heights over whole periods, (A² + B²)/2 \[m²\].
+    #[must_use]
+    pub fn variance(&self) -> f64 {
+        0.5 * (self.amplitude * self.amplitude + self.amplitude_y * self.amplitude_y)
+    }
+
+    /// rms of the heights over whole periods, √((A² + B²)/2) \[m\].
+    #[must_use]
+    pub fn rms(&self) -> f64 {
+        self.variance().sqrt()
+    }
+
+    /// Kurtosis E\[s⁴\]/E\[s²\]² \[-\] over whole periods: 1.5 for a single wave; `None` for a
+    /// flat field. With the X and Y phases independent and uniform,
+    /// E\[s⁴\] = 3/8 (A⁴ + B⁴) + 6 A²B² E\[sin²u\] E\[sin²w\] = 3/8 (A⁴ + B⁴) + 3/2 A²B².
+    #[must_use]
+    pub fn kurtosis(&self) -> Option<f64> {
+        let (a2, b2) = (
+            self.amplitude * self.amplitude,
+            self.amplitude_y * self.amplitude_y,
+        );
+        let v = self.variance();
+        let m4 = 0.375 * (a2 * a2 + b2 * b2) + 1.5 * a2 * b2;
+        (v > 0.0).then(|| m4 / (v * v))
+    }
+
+    /// Normalised autocorrelation ρ \[-\] at lag (ℓx, ℓy) \[m\], over whole periods:
+    /// (A² cos(2πℓx/Λx) + B² cos(2πℓy/Λy)) / (A² + B²); `None` for a flat field.
+    #[must_use]
+    pub fn correlation(&self, lag_x: f64, lag_y: f64) -> Option<f64> {
+        let (a2, b2) = (
+            self.amplitude * self.amplitude,
+            self.amplitude_y * self.amplitude_y,
+        );
+        if a2 + b2 == 0.0 {
+            return None;
+        }
+        let cx = (TAU * lag_x / self.wavelength).cos();
+        let cy = if self.has_y_wave() {
+            (TAU * lag_y / self.wavelength_y).cos()
+        } else {
+            1.0
+        };
+        Some((a2 * cx + b2 * cy) / (a2 + b2))
+    }
 }
 
 impl HeightField for Sinusoid {
@@ -159,6 +205,37 @@ mod tests {
             assert!((c.slope_x - fx).abs() < 1e-10);
             assert!((c.slope_y - fy).abs() < 1e-10);
         }
+    }
+
+    #[test]
+    fn moments_and_correlation_are_those_of_whole_periods() {
+        // 4 and 2 waves in the grid's periods: the grid's own moments and ACF are the
+        // closed forms', to the round-off of sums over 4096 nodes (1e-12 relative).
+        let s = Sinusoid::along_x(1e-9, 32e-6).with_y_wave(0.6e-9, 64e-6);
+        let g = Surface::sinusoidal(64, 64, 2e-6, 2e-6, &s).unwrap();
+        let m = crate::stats::moments(&g);
+        assert!(
+            (m.rms - s.rms()).abs() < 1e-12 * s.rms(),
+            "{} {}",
+            m.rms,
+            s.rms()
+        );
+        let k = s.kurtosis().unwrap();
+        assert!((m.kurtosis - k).abs() < 1e-12 * k, "{} {k}", m.kurtosis);
+        let acf = crate::stats::autocorrelation(&g);
+        for lag in [1, 3, 8, 16] {
+            let l = lag as f64 * 2e-6;
+            let (x, y) = (
+                s.correlation(l, 0.0).unwrap(),
+                s.correlation(0.0, l).unwrap(),
+            );
+            assert!((acf.at(lag, 0) - x).abs() < 1e-12, "x lag {lag}");
+            assert!((acf.at(0, lag) - y).abs() < 1e-12, "y lag {lag}");
+        }
+        // One wave: kurtosis 1.5; flat: none.
+        assert!((Sinusoid::along_x(2e-9, 1e-5).kurtosis().unwrap() - 1.5).abs() < 1e-15);
+        assert_eq!(Sinusoid::along_x(0.0, 1e-5).kurtosis(), None);
+        assert_eq!(Sinusoid::along_x(0.0, 1e-5).correlation(1e-6, 0.0), None);
     }
 
     #[test]

@@ -11,6 +11,8 @@
 //! | [`forces`] | `hdi-forces` | pad regimes, the meniscus bridge, force laws |
 //! | [`ode`] | `hdi-ode` | Runge–Kutta–Gill with event location |
 //! | [`slider`] | `hdi-slider` | the tripad model and one run |
+//! | [`study`] | `hdi-study` | designs of runs, parallel resumable sweeps, Table I's regression |
+//! | [`config`] | `hdi-slider` (feature `config`) | config files: dotted keys, TOML, `hdi params` |
 //!
 //! ## Quick start
 //!
@@ -36,11 +38,22 @@
 //! # Ok::<(), hdi::Error>(())
 //! ```
 //!
+//! ## Features
+//! - `serde`: Serialize/Deserialize on the parameters, summaries, designs and records.
+//! - `config`: config files ([`config`]: TOML over the baseline, errors that name the
+//!   key and its line) and study configs (`Design::from_toml_str`); implies `serde`.
+//! - `plot`: the SVG plots of a study (`hdi::study::plot_coefficients`, …).
+//!
+//! None is on by default: the default build carries no file format, no plotting.
+//!
 //! ## Conventions
 //! SI units on plain `f64` everywhere (m, s, kg, N, Pa, J/m², rad); conversions to nm,
 //! mN or mJ/m² happen only in the command line and the plots. Frames, signs and the
-//! equations of motion are those of [`slider`] (model.md §1–3). Randomness is seeded:
-//! `params.surface.seed` gives the same disk, bit for bit, on every machine.
+//! equations of motion are those of [`slider`] (model.md §1–3). Pads are named by their
+//! number 1 to 3 (pad 1 is the trailing pad, the head: [`slider::PadId`]) in every
+//! error and output; arrays of the three pads are indexed 0 to 2 in that order.
+//! Randomness is seeded: `params.surface.seed` gives the same disk, bit for bit, on
+//! every machine and thread count.
 //!
 //! ## References
 //! H. Matsuoka, S. Fukui, T. Kato, "Influence of the meniscus force for contact
@@ -50,17 +63,23 @@ pub use hdi_forces as forces;
 pub use hdi_hertz as hertz;
 pub use hdi_ode as ode;
 pub use hdi_slider as slider;
+pub use hdi_study as study;
 pub use hdi_surface as surface;
+
+/// Config files of a run (feature `config`): [`hdi_slider::config`].
+#[cfg(feature = "config")]
+pub use hdi_slider::config;
 
 pub use hdi_slider::{Params, Run, Simulation, Summary, Trajectory};
 
 /// The names most programs need: parameters and their enums, running, results.
 pub mod prelude {
     pub use hdi_slider::{
-        AcfShape, ContactModel, EventLocator, InterpolationKind, Observer, Params, Policy, Regime,
-        Run, Rupture, Simulation, Start, Summary, SurfaceKind, TiltModel, Trajectory, regime_index,
-        regime_name,
+        Acf, ContactModel, Interpolation, Locator, Observer, PadId, Params, Policy, Regime,
+        RegimeChange, Run, RuptureCriterion, Simulation, Start, Summary, SurfaceKind, Tilt,
+        Trajectory, Transition, regime_index, regime_name,
     };
+    pub use hdi_study::{Design, Factor, Response, RunSpec, Shard, TableOne};
 }
 
 /// Any error of the hdi crates.
@@ -82,6 +101,13 @@ pub enum Error {
     /// From the integrator.
     #[error(transparent)]
     Ode(#[from] hdi_ode::OdeError),
+    /// From a study: its design, its files, its regression.
+    #[error(transparent)]
+    Study(#[from] hdi_study::StudyError),
+    /// From a config file or a `KEY=VALUE` override (feature `config`).
+    #[cfg(feature = "config")]
+    #[error(transparent)]
+    Config(#[from] hdi_slider::config::ConfigError),
 }
 
 /// The paper's baseline parameters (model.md §10): [`Params::paper_baseline`].

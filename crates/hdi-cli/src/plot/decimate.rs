@@ -1,7 +1,7 @@
 //! Min/max decimation: a long series drawn in a few pixel columns without losing its
 //! peaks.
 
-use hdi_slider::Regime;
+use hdi::slider::Regime;
 
 /// The points of `(t, y)` that a plot `columns` pixels wide needs: in each of
 /// `columns` equal time bins over [t0, t1], the minimum and the maximum, in the order

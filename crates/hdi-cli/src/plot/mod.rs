@@ -7,11 +7,11 @@ mod decimate;
 mod surface;
 mod trajectory;
 
-pub use decimate::{band_rank, min_max, regime_bands};
+pub use decimate::{min_max, regime_bands};
 pub use surface::{SurfacePlot, surface_svg};
 pub use trajectory::trajectory_svg;
 
-use hdi_slider::Regime;
+use hdi::slider::Regime;
 use plotters::style::RGBColor;
 
 /// Width of the plot area in pixels (the decimation's column count follows from it).

@@ -1,8 +1,8 @@
 //! `surface.svg`: a height map of a window of the disk, and its autocorrelation
 //! along X and Y against the target.
 
-use hdi_surface::Surface;
-use hdi_surface::stats::Autocorrelation;
+use hdi::surface::Surface;
+use hdi::surface::stats::Autocorrelation;
 use plotters::prelude::*;
 
 use super::{FONT, Mark, legend, text, tick};

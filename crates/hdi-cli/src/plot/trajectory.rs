@@ -1,7 +1,7 @@
 //! `trajectory.svg`: pad 1 over its disk, and its bouncing height g_1 against time
 //! with its regimes, as the paper's Fig. 7.
 
-use hdi_slider::{Params, REGIMES, Run, regime_name};
+use hdi::slider::{Params, REGIMES, Run, regime_name};
 use plotters::prelude::*;
 
 use super::{FONT, LEGEND, Mark, WIDTH, legend, min_max, regime_bands, regime_color, text, tick};

@@ -33,20 +33,22 @@ pub fn linear_law() -> impl Strategy<Value = ContactLaw> {
     })
 }
 
-/// A random valid pad with the given contact law strategy: μ 0–1, κ in \[−π, π\].
+/// A random valid pad with the given contact law strategy: μ 0–1, the disk moving at
+/// 0–40 m/s in a direction κ in \[−π, π\].
 pub fn pad_with(law: impl Strategy<Value = ContactLaw>) -> impl Strategy<Value = PadLaw> {
     (
         meniscus(),
         law,
         0.0..1.0f64,
         -PI..PI,
-        prop_oneof![
-            Just(Tilt::Vertical),
-            (0.0..40.0f64).prop_map(|v| Tilt::ConvectedFoot { speed: v })
-        ],
+        0.0..40.0f64,
+        prop_oneof![Just(Tilt::Vertical), Just(Tilt::ConvectedFoot)],
         prop_oneof![Just(RuptureCriterion::Neck), Just(RuptureCriterion::Lian)],
     )
-        .prop_map(|(m, c, mu, kappa, tilt, rc)| PadLaw::new(m, c, mu, kappa, tilt, rc).unwrap())
+        .prop_map(|(m, c, mu, kappa, speed, tilt, rc)| {
+            let velocity = [speed * kappa.cos(), speed * kappa.sin()];
+            PadLaw::new(m, c, mu, velocity, tilt, rc).unwrap()
+        })
 }
 
 /// A random valid pad with the paper's linear contact law.

@@ -1,17 +1,17 @@
-//! Parameters from a config file and `--set` overrides, on top of the baseline.
+//! A parameter set from a config file and `KEY=VALUE` overrides.
 //!
-//! The baseline ([`Params::paper_baseline`]) is serialised to a TOML table; the config
-//! file's keys are laid over it, then each `--set KEY=VALUE` in order; the result is
+//! The base set (the baseline, for [`load`]) is serialised to a TOML table; the config
+//! file's keys are laid over it, then each override in order; the result is
 //! deserialised into [`Params`] and validated. Every key is checked against
-//! [`crate::keys::KEYS`] first, so that an unknown key is named with the line it is on.
+//! [`keys`](super::keys) first, so that an unknown key is named with the line it is on.
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use hdi_slider::{Params, SliderError, SurfaceKind};
+use crate::{Params, SliderError, SurfaceKind};
 
-use crate::error::{CliError, Origin};
-use crate::keys::{self, SECTIONS};
+use super::error::{ConfigError, Origin};
+use super::keys::{self, SECTIONS};
 
 /// One step into a TOML document: a table key or an array index.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -30,14 +30,14 @@ struct Given {
 }
 
 /// The parameters of a run: the baseline, overlaid with the config file at `config`
-/// (if any), then with each `--set KEY=VALUE` of `sets` in order, validated.
+/// (if any), then with each `KEY=VALUE` of `sets` in order, validated.
 ///
 /// # Errors
-/// [`CliError::ReadConfig`], [`CliError::Syntax`], [`CliError::SetSyntax`],
-/// [`CliError::UnknownKey`], [`CliError::BadValue`] or [`CliError::Invalid`], each
-/// naming the key and where it was given.
-pub fn load(config: Option<&Path>, sets: &[String]) -> Result<Params, CliError> {
-    load_except(config, sets, &[])
+/// [`ConfigError::ReadConfig`], [`ConfigError::Syntax`], [`ConfigError::SetSyntax`],
+/// [`ConfigError::UnknownKey`], [`ConfigError::BadValue`] or [`ConfigError::Invalid`],
+/// each naming the key and where it was given.
+pub fn load(config: Option<&Path>, sets: &[String]) -> Result<Params, ConfigError> {
+    load_over(&Params::paper_baseline(), config, sets, &[])
 }
 
 /// As [`load`], leaving out the config file's top-level tables named in `skip` (a
@@ -49,10 +49,25 @@ pub fn load_except(
     config: Option<&Path>,
     sets: &[String],
     skip: &[&str],
-) -> Result<Params, CliError> {
+) -> Result<Params, ConfigError> {
+    load_over(&Params::paper_baseline(), config, sets, skip)
+}
+
+/// As [`load_except`], over `base` instead of the baseline: the keys that the config
+/// and `sets` leave out keep `base`'s values.
+///
+/// # Errors
+/// As [`load`].
+pub fn load_over(
+    base: &Params,
+    config: Option<&Path>,
+    sets: &[String],
+    skip: &[&str],
+) -> Result<Params, ConfigError> {
+    let base = table_of(base);
     let mut given = Vec::new();
     if let Some(path) = config {
-        let text = std::fs::read_to_string(path).map_err(|source| CliError::ReadConfig {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::ReadConfig {
             path: path.to_owned(),
             source,
         })?;
@@ -61,14 +76,14 @@ pub fn load_except(
     for arg in sets {
         given.push(set_value(arg)?);
     }
-    let params = merge(&given)?;
+    let params = merge(&base, &given)?;
     params.validate().map_err(|e| invalid(e, &given))?;
     if params.surface.kind == SurfaceKind::File {
         // A height file that cannot be read is bad input: say so before any run.
         if let Some(p) = &params.surface.path
             && let Err(source) = std::fs::metadata(p)
         {
-            return Err(CliError::BadValue {
+            return Err(ConfigError::BadValue {
                 key: "surface.path".to_owned(),
                 origin: origin_of("surface.path", &given),
                 message: format!("cannot read {}: {source}", p.display()),
@@ -78,16 +93,14 @@ pub fn load_except(
     Ok(params)
 }
 
-/// `--set KEY=VALUE` arguments that turn the baseline into `params`: one for each key
-/// whose value differs, in the order of the TOML tables. A preset (such as
-/// [`Params::paper_calibrated`]) is applied this way, so its values cannot drift from
-/// the library's.
+/// `KEY=VALUE` overrides that turn `base` into `params`: one for each key whose value
+/// differs, in the order of the TOML tables. A preset (such as
+/// [`Params::paper_calibrated`]) is applied over the baseline this way, so its values
+/// cannot drift from the library's.
 #[must_use]
-pub fn sets_from_baseline(params: &Params) -> Vec<String> {
-    let base = baseline_table();
-    let Ok(other) = toml::Table::try_from(params) else {
-        return Vec::new();
-    };
+pub fn sets_between(base: &Params, params: &Params) -> Vec<String> {
+    let base = table_of(base);
+    let other = table_of(params);
     let mut out = Vec::new();
     for (section, value) in &other {
         let (Some(inner), Some(base_inner)) = (
@@ -105,15 +118,22 @@ pub fn sets_from_baseline(params: &Params) -> Vec<String> {
     out
 }
 
-/// The baseline as a TOML table.
-fn baseline_table() -> toml::Table {
-    toml::Table::try_from(Params::paper_baseline()).expect("Params serialises to a TOML table")
+/// A parameter set as a TOML table.
+pub(crate) fn table_of(params: &Params) -> toml::Table {
+    // Every field is a number, a string, a bool, an array or a table of them, and the
+    // `Option`s that are `None` are left out: the serialisation cannot fail.
+    toml::Table::try_from(params).unwrap_or_default()
 }
 
-/// Lays `given` over the baseline and deserialises; a failure is pinned on the first
-/// value that fails alone over the baseline.
-fn merge(given: &[Given]) -> Result<Params, CliError> {
-    let mut table = baseline_table();
+/// The baseline as a TOML table.
+pub(crate) fn baseline_table() -> toml::Table {
+    table_of(&Params::paper_baseline())
+}
+
+/// Lays `given` over `base` and deserialises; a failure is pinned on the first value
+/// that fails alone over `base`.
+fn merge(base: &toml::Table, given: &[Given]) -> Result<Params, ConfigError> {
+    let mut table = base.clone();
     for g in given {
         put(&mut table, g)?;
     }
@@ -121,17 +141,17 @@ fn merge(given: &[Given]) -> Result<Params, CliError> {
         Ok(p) => Ok(p),
         Err(all) => {
             for g in given {
-                let mut alone = baseline_table();
+                let mut alone = base.clone();
                 put(&mut alone, g)?;
                 if let Err(e) = toml::Value::Table(alone).try_into::<Params>() {
-                    return Err(CliError::BadValue {
+                    return Err(ConfigError::BadValue {
                         key: g.dotted.clone(),
                         origin: Some(g.origin.clone()),
                         message: one_line(e.message()),
                     });
                 }
             }
-            Err(CliError::BadValue {
+            Err(ConfigError::BadValue {
                 key: "(config)".to_owned(),
                 origin: None,
                 message: one_line(all.message()),
@@ -143,13 +163,13 @@ fn merge(given: &[Given]) -> Result<Params, CliError> {
 /// Puts one value at its path into `table`, creating the key if it is absent (an
 /// optional key the baseline leaves out); below a key (`slider.pads[0].x`) only what
 /// the baseline has may be set.
-fn put(table: &mut toml::Table, g: &Given) -> Result<(), CliError> {
+fn put(table: &mut toml::Table, g: &Given) -> Result<(), ConfigError> {
     let mut root = toml::Value::Table(std::mem::take(table));
     let result = put_at(&mut root, &g.path, 0, g.value.clone());
     if let toml::Value::Table(t) = root {
         *table = t;
     }
-    result.map_err(|valid| CliError::UnknownKey {
+    result.map_err(|valid| ConfigError::UnknownKey {
         key: g.dotted.clone(),
         origin: Some(g.origin.clone()),
         valid,
@@ -195,9 +215,9 @@ fn put_at(
     }
 }
 
-/// Checks that `path` starts with a section and a key of [`keys::KEYS`].
-fn check_known(path: &[Step], dotted: &str, origin: &Origin) -> Result<(), CliError> {
-    let unknown = |valid: String| CliError::UnknownKey {
+/// Checks that `path` starts with a section and a key of [`keys::keys`].
+fn check_known(path: &[Step], dotted: &str, origin: &Origin) -> Result<(), ConfigError> {
+    let unknown = |valid: String| ConfigError::UnknownKey {
         key: dotted.to_owned(),
         origin: Some(origin.clone()),
         valid,
@@ -247,8 +267,8 @@ fn parse_path(key: &str) -> Option<Vec<Step>> {
 
 /// One `--set KEY=VALUE`: the value is read as a TOML value (`1e-9`, `true`,
 /// `"random"`), or taken as a bare string when it is not one (`random`, `adaptive`).
-fn set_value(arg: &str) -> Result<Given, CliError> {
-    let bad = || CliError::SetSyntax {
+fn set_value(arg: &str) -> Result<Given, ConfigError> {
+    let bad = || ConfigError::SetSyntax {
         arg: arg.to_owned(),
     };
     let (key, raw) = arg.split_once('=').ok_or_else(bad)?;
@@ -258,13 +278,13 @@ fn set_value(arg: &str) -> Result<Given, CliError> {
         return Err(bad());
     }
     let origin = Origin::Set(arg.to_owned());
-    let path = parse_path(key).ok_or_else(|| CliError::UnknownKey {
+    let path = parse_path(key).ok_or_else(|| ConfigError::UnknownKey {
         key: key.to_owned(),
         origin: Some(origin.clone()),
         valid: "a dotted key such as surface.rms or slider.pads[0].x".to_owned(),
     })?;
     if path.len() < 2 {
-        return Err(CliError::UnknownKey {
+        return Err(ConfigError::UnknownKey {
             key: key.to_owned(),
             origin: Some(origin),
             valid: format!("section.key, a section one of {}", SECTIONS.join(", ")),
@@ -294,8 +314,8 @@ fn line_of(text: &str, offset: usize) -> usize {
 
 /// The values of a config file: one per key of a section (an array such as
 /// `slider.pads` is one value), with their lines.
-fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, CliError> {
-    let syntax = |e: toml::de::Error| CliError::Syntax {
+fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, ConfigError> {
+    let syntax = |e: toml::de::Error| ConfigError::Syntax {
         path: path.to_owned(),
         line: e.span().map_or(1, |s| line_of(text, s.start)),
         message: one_line(e.message()),
@@ -311,7 +331,7 @@ fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, Cli
         let Some(inner) = v.as_table() else {
             let path_ = vec![Step::Key(section.clone())];
             check_known(&path_, section, &origin(section))?;
-            return Err(CliError::BadValue {
+            return Err(ConfigError::BadValue {
                 key: section.clone(),
                 origin: Some(origin(section)),
                 message: format!("expected a table [{section}] of keys"),
@@ -369,7 +389,7 @@ fn origin_of(field: &str, given: &[Given]) -> Option<Origin> {
 }
 
 /// A validation error, with where its field was given.
-fn invalid(e: SliderError, given: &[Given]) -> CliError {
+fn invalid(e: SliderError, given: &[Given]) -> ConfigError {
     let origin = match &e {
         SliderError::InvalidParameter { field, .. } | SliderError::MissingField { field, .. } => {
             origin_of(field, given)
@@ -377,7 +397,7 @@ fn invalid(e: SliderError, given: &[Given]) -> CliError {
         SliderError::Geometry { .. } => origin_of("slider.pads", given),
         _ => None,
     };
-    CliError::Invalid { origin, source: e }
+    ConfigError::Invalid { origin, source: e }
 }
 
 /// A message on one line.
@@ -395,10 +415,10 @@ mod tests {
 
     #[test]
     fn the_calibrated_preset_as_sets_gives_the_calibrated_params() {
-        let sets = sets_from_baseline(&Params::paper_calibrated());
+        let sets = sets_between(&Params::paper_baseline(), &Params::paper_calibrated());
         assert_eq!(sets.len(), 3, "{sets:?}");
         assert_eq!(load(None, &sets).unwrap(), Params::paper_calibrated());
-        assert!(sets_from_baseline(&Params::paper_baseline()).is_empty());
+        assert!(sets_between(&Params::paper_baseline(), &Params::paper_baseline()).is_empty());
     }
 
     #[test]
@@ -423,7 +443,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(p.surface.rms.to_bits(), 1.5e-9f64.to_bits());
-        assert_eq!(p.solver.policy, hdi_slider::Policy::Adaptive);
+        assert_eq!(p.solver.policy, crate::Policy::Adaptive);
         assert_eq!(p.surface.kind, SurfaceKind::Sinusoidal);
         assert!(!p.solver.land_on_cells);
         assert_eq!(p.surface.seed, 7);
@@ -458,7 +478,7 @@ mod tests {
     #[test]
     fn bad_keys_and_values_are_named() {
         let e = load(None, &sets(&["slider.mas=1"])).unwrap_err();
-        assert!(matches!(e, CliError::UnknownKey { .. }));
+        assert!(matches!(e, ConfigError::UnknownKey { .. }));
         assert!(
             e.to_string().contains("slider.mas") && e.to_string().contains("mass"),
             "{e}"
@@ -488,7 +508,7 @@ mod tests {
         assert!(e.contains("slider.mass"), "{e}");
 
         let e = load(None, &sets(&["slider.mass=-1"])).unwrap_err();
-        assert_eq!(e.exit_code(), 2);
+        assert!(matches!(e, ConfigError::Invalid { .. }));
         let e = e.to_string();
         assert!(
             e.contains("slider.mass") && e.contains("> 0") && e.contains("--set"),
@@ -496,7 +516,7 @@ mod tests {
         );
 
         let e = load(None, &sets(&["nonsense"])).unwrap_err();
-        assert!(matches!(e, CliError::SetSyntax { .. }));
+        assert!(matches!(e, ConfigError::SetSyntax { .. }));
     }
 
     #[test]
@@ -533,7 +553,7 @@ mod tests {
 
         std::fs::write(&path, "[slider\nmass = 1\n").unwrap();
         let e = load(Some(&path), &[]).unwrap_err();
-        assert!(matches!(e, CliError::Syntax { line: 1, .. }), "{e}");
+        assert!(matches!(e, ConfigError::Syntax { line: 1, .. }), "{e}");
         assert!(!e.to_string().contains('\n'));
     }
 }

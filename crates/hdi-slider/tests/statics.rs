@@ -94,7 +94,7 @@ fn plane_start_on_a_flat_disk_stays_in_contact() {
     for pad in &s.pads {
         assert_relative_eq!(pad.regime_fractions[2], 1.0, max_relative = 1e-12);
     }
-    assert!(run.transitions.is_empty(), "{:?}", run.transitions);
+    assert!(run.regime_changes.is_empty(), "{:?}", run.regime_changes);
     assert!(s.z1max < 0.0);
 }
 
@@ -145,7 +145,7 @@ fn free_vibration_matches_the_linearised_modes() {
         );
         let run = sim.run_from(y0, &mut ()).unwrap();
         assert!(
-            run.transitions.is_empty(),
+            run.regime_changes.is_empty(),
             "{:?}: a pad left the disk",
             mode.kind
         );
@@ -183,7 +183,7 @@ fn roll_stays_zero_over_a_disk_symmetric_in_y() {
     p.solver.duration = 100e-6;
     p.solver.settle_time = 0.0;
     let run = Simulation::new(p).unwrap().run().unwrap();
-    assert!(!run.transitions.is_empty(), "the case should bounce");
+    assert!(!run.regime_changes.is_empty(), "the case should bounce");
     assert!(run.trajectory.roll.iter().all(|&r| r == 0.0));
 
     // A random grid mirrored in Y: rows j and n_y − j equal.

@@ -28,7 +28,7 @@ fn chattering_names_the_time_the_pad_and_the_function() {
         panic!("expected chattering, got {e}");
     };
     assert!(t > 0.0 && t < 100e-6, "t = {t}");
-    assert!((1..=3).contains(&pad));
+    assert!((1..=3).contains(&pad.number()));
     assert!(["lubricant surface", "disk surface", "rupture"].contains(&function));
     assert_eq!(count, 4);
     assert!((window - 1e-3).abs() < 1e-18);
@@ -41,7 +41,7 @@ fn chattering_names_the_time_the_pad_and_the_function() {
     }
     .to_string();
     assert!(
-        text.contains(&format!("pad {pad}")) && text.contains(function),
+        text.contains(&format!("on pad {}", pad.number())) && text.contains(function),
         "{text}"
     );
 }

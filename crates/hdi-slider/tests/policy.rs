@@ -17,9 +17,9 @@ fn run(mut p: Params, policy: Policy) -> Run {
 
 /// Pad 1's regimes, in order, over the whole run.
 fn pad1_sequence(r: &Run) -> Vec<Regime> {
-    r.transitions
+    r.regime_changes
         .iter()
-        .filter(|t| t.pad == 0)
+        .filter(|t| t.pad.number() == 1)
         .map(|t| t.to)
         .collect()
 }
