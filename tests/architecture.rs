@@ -110,15 +110,9 @@ fn the_documented_arrows_are_the_dependencies() {
 
 #[test]
 fn libraries_carry_no_format_plot_or_progress_bar_by_default() {
-    let heavy = [
-        "indicatif",
-        "plotters",
-        "toml",
-        "clap",
-        "serde",
-        "serde_json",
-        "documented",
-    ];
+    // serde and serde_json are not here: a study's identity is its runs' parameters
+    // serialised, so hdi-study needs them by default (ARCHITECTURE.md says why).
+    let heavy = ["indicatif", "plotters", "toml", "clap", "documented"];
     for (name, deps) in metadata() {
         if name == "hdi-cli" || name == "hdi-suite" {
             continue;

@@ -8,7 +8,6 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 use hdi::config::{self, params_toml};
 use hdi::slider::Params;
-use hdi::study::Shard;
 
 use crate::error::CliError;
 
@@ -84,68 +83,10 @@ analytic in a run; here they are sampled at the grid's nodes.",
     #[command(
         long_about = "Run every run of a study config's design, in parallel over the cores, appending each finished run to --out/runs.csv at once: a study that is killed keeps every run it finished, and the same command resumes it. Then, when all runs are there, write regression.json and regression.md (the paper's Table I: log-log least squares of z1max and the peak contact pressure over the runs with 0 < z1max < 10 nm, beside the paper's values), coefficients.svg (its Fig. 12) and, for a one-factor design, <config stem>.svg and <config stem>_pressure.svg (its Figs. 8-11).
 
-A study config is a TOML file with a [design] table in the paper's display units (nm, m/s, mg, mN, mJ/m²) and, optionally, model tables in SI, as `hdi params` prints them; the studies/ folder holds one for each of the paper's figures. --shard K/N runs only the runs with index % N == K (K from 0), for a cluster's job array; `hdi study merge` joins them.",
+A study config is a TOML file with a [design] table in the paper's display units (nm, m/s, mg, mN, mJ/m²) and, optionally, model tables in SI, as `hdi params` prints them; the studies/ folder holds one for each of the paper's figures. The folder's study.json records the study (every parameter, every run's fingerprint): a rerun with other parameters is refused, naming the keys that differ. --shard K/N runs only the runs with index % N == K (K from 0), for a cluster's job array (--shard slurm reads it from the array's environment; docs/cluster.md); `hdi study merge` joins them, refusing shards of another study and, without --partial, an incomplete set.",
         after_help = "Examples:\n  hdi study --config studies/fig8.toml --out out/fig8/\n  hdi study --config studies/table1.toml --out shard0/ --shard 0/4\n  hdi study merge --config studies/table1.toml --out out/table1/ shard0/ shard1/ shard2/ shard3/"
     )]
-    Study(StudyArgs),
-}
-
-/// Arguments of `hdi study`.
-#[derive(Debug, Clone, Args)]
-#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
-pub struct StudyArgs {
-    /// `merge`, or nothing to run a study.
-    #[command(subcommand)]
-    pub action: Option<StudyAction>,
-    /// The study config: a [design] table and model tables.
-    #[arg(short, long, value_name = "FILE", required = true)]
-    pub config: Option<PathBuf>,
-    /// The model parameter set every run starts from; the config's tables and --set
-    /// come on top.
-    #[arg(long, value_enum, default_value_t = Preset::Baseline)]
-    pub preset: Preset,
-    /// Set one model parameter by its dotted key, in SI units, for every run.
-    #[arg(short, long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Output directory: runs.csv, regression.*, plots. A rerun resumes it.
-    #[arg(short, long, value_name = "DIR", required = true)]
-    pub out: Option<PathBuf>,
-    /// Run only the runs with index % N == K (K from 0).
-    #[arg(long, value_name = "K/N", default_value = "0/1")]
-    pub shard: Shard,
-    /// Worker threads (default: one per core). Results do not depend on it.
-    #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
-    /// No progress bar.
-    #[arg(short, long)]
-    pub quiet: bool,
-}
-
-/// The subcommands of `hdi study`.
-#[derive(Debug, Clone, Subcommand)]
-pub enum StudyAction {
-    /// Join the runs.csv of shards into one study and fit its regression.
-    Merge(MergeArgs),
-}
-
-/// Arguments of `hdi study merge`.
-#[derive(Debug, Clone, Args)]
-pub struct MergeArgs {
-    /// The study config (for the one-factor plots of a grid design).
-    #[arg(short, long, value_name = "FILE")]
-    pub config: Option<PathBuf>,
-    /// Output directory of the joined study.
-    #[arg(short, long, value_name = "DIR")]
-    pub out: PathBuf,
-    /// The shards' output directories.
-    #[arg(value_name = "SHARD_DIR", required = true, num_args = 1..)]
-    pub shards: Vec<PathBuf>,
-}
-
-/// The file stem of a study config (`fig8` for `studies/fig8.toml`), naming its plots.
-fn stem(path: Option<&std::path::Path>) -> String {
-    path.and_then(|p| p.file_stem())
-        .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
+    Study(crate::study::StudyArgs),
 }
 
 /// A named parameter set to start from, before the config file and `--set`.
@@ -173,7 +114,7 @@ impl Preset {
 }
 
 /// The `--set` arguments of a preset followed by the user's.
-fn with_preset(preset: Preset, sets: &[String]) -> Vec<String> {
+pub(crate) fn with_preset(preset: Preset, sets: &[String]) -> Vec<String> {
     let mut all = preset.sets();
     all.extend_from_slice(sets);
     all
@@ -284,54 +225,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
-        Command::Study(a) => match a.action {
-            Some(StudyAction::Merge(m)) => {
-                let design = match &m.config {
-                    Some(c) => Some(crate::study::load(c, &[])?.design),
-                    None => None,
-                };
-                let (records, written) = crate::study::merge(
-                    &m.shards,
-                    &m.out,
-                    design.as_ref(),
-                    &stem(m.config.as_deref()),
-                )?;
-                eprintln!("{} runs joined into {}", records.len(), m.out.display());
-                for w in written {
-                    eprintln!("wrote {}", w.display());
-                }
-                Ok(())
-            }
-            None => {
-                // clap requires both without a subcommand.
-                let (Some(config), Some(out)) = (a.config.as_deref(), a.out.as_deref()) else {
-                    unreachable!("clap requires --config and --out");
-                };
-                let cfg = crate::study::load(config, &with_preset(a.preset, &a.set))?;
-                let r = crate::study::study(
-                    &cfg,
-                    &stem(Some(config)),
-                    out,
-                    a.shard,
-                    a.threads,
-                    a.quiet,
-                )?;
-                let s = &r.summary;
-                eprintln!(
-                    "{} runs in the design, {} in this shard: {} already done, {} ran ({} ok, {} failed); {}",
-                    s.design_runs,
-                    s.shard_runs,
-                    s.skipped,
-                    s.ran,
-                    s.ok,
-                    s.failed,
-                    s.runs_csv.display()
-                );
-                for w in r.written {
-                    eprintln!("wrote {}", w.display());
-                }
-                Ok(())
-            }
-        },
+        Command::Study(a) => crate::study::run(a),
     }
 }

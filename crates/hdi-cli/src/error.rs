@@ -64,10 +64,18 @@ impl CliError {
         match self {
             CliError::Config(_) | CliError::OutDir { .. } => 2,
             CliError::Study(e) => match e {
+                // Bad input: the design, the shard, or a folder whose files are not
+                // this study's (another study, a corrupt runs.csv, missing runs).
                 StudyError::Config { .. }
                 | StudyError::ConfigParse { .. }
                 | StudyError::Shard { .. }
-                | StudyError::Conflict { .. } => 2,
+                | StudyError::Conflict { .. }
+                | StudyError::Mismatch { .. }
+                | StudyError::Locked { .. }
+                | StudyError::CsvParse { .. }
+                | StudyError::Manifest { .. }
+                | StudyError::Incomplete { .. }
+                | StudyError::TooLarge { .. } => 2,
                 _ => 1,
             },
             CliError::Write { .. } | CliError::Plot { .. } | CliError::Run(_) => 1,

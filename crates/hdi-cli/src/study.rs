@@ -1,144 +1,432 @@
 //! `hdi study`: a design of runs from a study config, run in parallel and resumably
-//! into `runs.csv`, then the paper's regression (`regression.json`, `regression.md`,
-//! `coefficients.svg`) and, for a one-factor design, its figure; `hdi study merge`
-//! joins the shards of a study spread over machines.
+//! into a study folder (`study.json`, `runs.csv`), then the paper's regression
+//! (`regression.json`, `regression.md`, `coefficients.svg`) and, for a one-factor
+//! design, its figure; `hdi study merge` joins the shards of a study spread over
+//! machines, complete or saying so.
 
 use std::path::{Path, PathBuf};
 
+use clap::{Args, Subcommand};
+use hdi::config::{self, ConfigError, Origin};
 use hdi::slider::Params;
 use hdi::study::{
-    Design, Filter, OneFactorPlot, Response, RunRecord, Shard, StudySummary, TableOne, baseline_of,
-    plot_coefficients, plot_one_factor, run_study, simulate_run,
+    Design, Filter, Manifest, OneFactorPlot, Response, RunRecord, RunSpec, Shard, StudyDir,
+    StudyError, StudySummary, TableOne, factor_key, paper_responses, plot_coefficients,
+    plot_one_factor, simulate_run, slider_study,
 };
 
-use hdi::config;
-
+use crate::cli::{Preset, with_preset};
 use crate::error::CliError;
 
 /// The top-level table of a study config that holds the design; every other table
 /// is a model parameter section, as in `hdi params`.
 const DESIGN_TABLE: &str = "design";
 
-/// A study config: its design and the model parameters its other tables give.
+/// The files a study folder gets besides `study.json` and `runs.csv`, written together
+/// once every run is there (or removed together when no regression can be fitted).
+const REGRESSION_FILES: [&str; 3] = ["regression.json", "regression.md", "coefficients.svg"];
+
+/// Arguments of `hdi study`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct StudyArgs {
+    /// `merge`, or nothing to run a study.
+    #[command(subcommand)]
+    pub action: Option<StudyAction>,
+    /// The study config: a [design] table and model tables.
+    #[arg(short, long, value_name = "FILE", required = true)]
+    pub config: Option<PathBuf>,
+    /// The model parameter set every run starts from; the config's tables and --set
+    /// come on top.
+    #[arg(long, value_enum, default_value_t = Preset::Baseline)]
+    pub preset: Preset,
+    /// Set one model parameter by its dotted key, in SI units, for every run (not a
+    /// factor the design varies).
+    #[arg(short, long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Output directory: study.json, runs.csv, regression.*, plots. A rerun resumes it;
+    /// a folder that holds a study of other parameters is refused.
+    #[arg(short, long, value_name = "DIR", required = true)]
+    pub out: Option<PathBuf>,
+    /// Run only the runs with index % N == K (K from 0); `slurm` reads K and N from a
+    /// Slurm job array's environment (SLURM_ARRAY_TASK_ID minus SLURM_ARRAY_TASK_MIN, of
+    /// SLURM_ARRAY_TASK_COUNT), so an array numbered from 0 or from 1 works alike.
+    #[arg(long, value_name = "K/N|slurm", default_value = "0/1")]
+    pub shard: String,
+    /// Worker threads (default: SLURM_CPUS_PER_TASK when set, else one per core; at
+    /// most 4 per core). Results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Run again the runs that failed before (they are kept, with their error, by
+    /// default).
+    #[arg(long)]
+    pub retry_failed: bool,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// The subcommands of `hdi study`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum StudyAction {
+    /// Join the study folders of shards into one study and fit its regression.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `hdi study merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The study config: the shards must be of its design and parameters (with the
+    /// same --preset and --set as the study), and it names the one-factor plots.
+    #[arg(short, long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// The model parameter set of the study (with --config).
+    #[arg(long, value_enum, default_value_t = Preset::Baseline)]
+    pub preset: Preset,
+    /// A model parameter of the study (with --config), as given to `hdi study`.
+    #[arg(short, long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Output directory of the joined study (what it holds already is kept).
+    #[arg(short, long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Join what the shards hold even if runs are missing; the outputs say how many.
+    #[arg(long)]
+    pub partial: bool,
+    /// The shards' study folders.
+    #[arg(value_name = "SHARD_DIR", required = true, num_args = 1..)]
+    pub shards: Vec<PathBuf>,
+}
+
+/// A study config: its design, its runs, and the model parameters its other tables
+/// give.
 pub struct StudyConfig {
-    /// The design of runs.
+    /// The design of runs (SI).
     pub design: Design,
+    /// Its runs.
+    pub runs: Vec<RunSpec>,
     /// The model parameters every run starts from.
     pub params: Params,
 }
 
+impl StudyConfig {
+    /// The manifest of the study: what its folder must hold.
+    fn manifest(&self) -> Result<Manifest, CliError> {
+        let responses = paper_responses();
+        Ok(slider_study(&self.params, &self.runs, &responses)
+            .map_err(CliError::Study)?
+            .design(self.design.clone())
+            .manifest())
+    }
+}
+
 /// Reads a study config: `[design]` (display units) and model tables (SI), with the
-/// `--set` overrides applied to the model.
+/// `--set` overrides applied to the model. A factor that the design varies may not be
+/// set by a model table or `--set` (the design would silently win).
 ///
 /// # Errors
-/// [`CliError::Config`]: the config errors of [`config::load`] for the model
-/// tables; [`CliError::Study`] for the design.
+/// [`CliError::Config`] for the model tables and for a factor set twice;
+/// [`CliError::Study`] for the design.
 pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
     let text = std::fs::read_to_string(path).map_err(|source| {
-        CliError::Config(config::ConfigError::ReadConfig {
+        CliError::Config(ConfigError::ReadConfig {
             path: path.to_owned(),
             source,
         })
     })?;
-    let design = Design::from_toml_str(&text).map_err(CliError::Study)?;
+    // The model tables first: a file that is not TOML is reported as such.
     let params = config::load_except(Some(path), sets, &[DESIGN_TABLE])?;
-    Ok(StudyConfig { design, params })
+    let design = Design::from_toml_str(&text).map_err(|e| match e {
+        StudyError::ConfigParse { line, message } => CliError::Config(ConfigError::BadValue {
+            key: DESIGN_TABLE.to_owned(),
+            origin: Some(Origin::File {
+                path: path.to_owned(),
+                line,
+            }),
+            message,
+        }),
+        other => CliError::Study(other),
+    })?;
+    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
+    for f in design.sets() {
+        let key = factor_key(f);
+        let (section, name) = key.split_once('.').unwrap_or((key, ""));
+        let in_file = table
+            .get(section)
+            .and_then(toml::Value::as_table)
+            .is_some_and(|t| t.contains_key(name));
+        let in_set = sets
+            .iter()
+            .rev()
+            .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
+        let origin = match (in_set, in_file) {
+            (Some(s), _) => Some(Origin::Set(s.clone())),
+            (None, true) => Some(Origin::File {
+                path: path.to_owned(),
+                line: line_of_key(&text, section, name),
+            }),
+            (None, false) => None,
+        };
+        if let Some(origin) = origin {
+            return Err(CliError::Config(ConfigError::BadValue {
+                key: key.to_owned(),
+                origin: Some(origin),
+                message: format!(
+                    "the design sets {f} in every run, so {key} here would be ignored: leave \
+                     it out of the config's tables and --set (design.fixed fixes a factor)"
+                ),
+            }));
+        }
+    }
+    let runs = design.runs().map_err(CliError::Study)?;
+    Ok(StudyConfig {
+        design,
+        runs,
+        params,
+    })
+}
+
+/// 1-based line of `name` inside `[section]` of a TOML text (1 if not found).
+fn line_of_key(text: &str, section: &str, name: &str) -> usize {
+    let mut in_section = false;
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if l.starts_with('[') {
+            in_section = l.trim_matches(['[', ']', ' ']) == section;
+        } else if in_section && l.split('=').next().is_some_and(|k| k.trim() == name) {
+            return i + 1;
+        }
+    }
+    1
+}
+
+/// The file stem of a study config (`fig8` for `studies/fig8.toml`), naming its plots.
+fn stem(path: Option<&Path>) -> String {
+    path.and_then(|p| p.file_stem())
+        .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
+}
+
+/// The shard of `--shard`: `K/N`, or `slurm` for a job array's environment.
+fn shard_of(arg: &str) -> Result<Shard, CliError> {
+    if arg != "slurm" {
+        return arg.parse().map_err(CliError::Study);
+    }
+    let var = |name: &str| -> Result<usize, CliError> {
+        let v = std::env::var(name).unwrap_or_default();
+        v.trim().parse().map_err(|_| {
+            CliError::Config(ConfigError::BadValue {
+                key: "--shard".into(),
+                origin: None,
+                message: format!(
+                    "`slurm` reads {name}, which is `{v}`: run it inside a Slurm job array \
+                     (sbatch --array), or give --shard K/N"
+                ),
+            })
+        })
+    };
+    let (id, min, count) = (
+        var("SLURM_ARRAY_TASK_ID")?,
+        var("SLURM_ARRAY_TASK_MIN")?,
+        var("SLURM_ARRAY_TASK_COUNT")?,
+    );
+    Shard::new(id.saturating_sub(min), count).map_err(CliError::Study)
+}
+
+/// The thread count: `--threads`, else `SLURM_CPUS_PER_TASK` when set, else the
+/// library's default (one per core).
+fn threads_of(flag: Option<usize>) -> Result<Option<usize>, CliError> {
+    if flag.is_some() {
+        return Ok(flag);
+    }
+    match std::env::var("SLURM_CPUS_PER_TASK") {
+        Ok(v) if !v.trim().is_empty() => v.trim().parse().map(Some).map_err(|_| {
+            CliError::Config(ConfigError::BadValue {
+                key: "SLURM_CPUS_PER_TASK".into(),
+                origin: None,
+                message: format!("`{v}` is not a thread count; give --threads N"),
+            })
+        }),
+        _ => Ok(None),
+    }
 }
 
 /// What `hdi study` did.
 pub struct StudyReport {
     /// The execution's counts and records.
     pub summary: StudySummary,
-    /// The files written besides `runs.csv`.
+    /// The files written besides `study.json` and `runs.csv`.
     pub written: Vec<PathBuf>,
+}
+
+/// Runs `hdi study` or `hdi study merge`, and says what it did on stderr.
+///
+/// # Errors
+/// The command's [`CliError`].
+pub fn run(a: StudyArgs) -> Result<(), CliError> {
+    match a.action {
+        Some(StudyAction::Merge(m)) => {
+            let cfg = match &m.config {
+                Some(c) => Some(load(c, &with_preset(m.preset, &m.set))?),
+                None => None,
+            };
+            let (merged, written) = merge(&m, cfg.as_ref())?;
+            eprintln!(
+                "{} of {} runs joined into {}",
+                merged.0,
+                merged.1,
+                m.out.display()
+            );
+            for w in written {
+                eprintln!("wrote {}", w.display());
+            }
+            Ok(())
+        }
+        None => {
+            let (Some(config), Some(out)) = (a.config.as_deref(), a.out.as_deref()) else {
+                // clap requires both without a subcommand; say so rather than panic.
+                return Err(CliError::Config(ConfigError::BadValue {
+                    key: "--config".into(),
+                    origin: None,
+                    message: "hdi study needs --config FILE and --out DIR".into(),
+                }));
+            };
+            let shard = shard_of(&a.shard)?;
+            let threads = threads_of(a.threads)?;
+            let cfg = load(config, &with_preset(a.preset, &a.set))?;
+            let r = study(
+                &cfg,
+                &stem(Some(config)),
+                out,
+                shard,
+                threads,
+                a.retry_failed,
+                a.quiet,
+            )?;
+            let s = &r.summary;
+            eprintln!(
+                "{} runs in the design, {} in this shard: {} already done, {} ran ({} ok, {} failed); {}",
+                s.design_runs,
+                s.shard_runs,
+                s.skipped,
+                s.ran,
+                s.ok,
+                s.failed,
+                out.join(hdi::study::RUNS_CSV).display()
+            );
+            for w in r.written {
+                eprintln!("wrote {}", w.display());
+            }
+            Ok(())
+        }
+    }
 }
 
 /// Runs the study of `config` (its `shard`) into `out`, then writes its regression and
 /// plots when every run of the design is there.
 ///
 /// # Errors
-/// [`CliError::OutDir`] for an unwritable directory; [`CliError::Study`] for a design
-/// that cannot be run or outputs that cannot be written.
+/// [`CliError::Study`] for a folder that holds another study or is locked, a bad
+/// thread count, or outputs that cannot be written.
 pub fn study(
     config: &StudyConfig,
     stem: &str,
     out: &Path,
     shard: Shard,
     threads: Option<usize>,
+    retry_failed: bool,
     quiet: bool,
 ) -> Result<StudyReport, CliError> {
-    std::fs::create_dir_all(out).map_err(|source| CliError::OutDir {
-        path: out.to_owned(),
-        source,
-    })?;
-    let runs = config.design.runs().map_err(CliError::Study)?;
-    let baseline = baseline_of(&config.params).map_err(CliError::Study)?;
-    let params = &config.params;
+    let responses = paper_responses();
+    let mut s = slider_study(&config.params, &config.runs, &responses)
+        .map_err(CliError::Study)?
+        .design(config.design.clone())
+        .shard(shard)
+        .retry_failed(retry_failed);
+    if let Some(n) = threads {
+        s = s.threads(n).map_err(CliError::Study)?;
+    }
+    let mut sink = StudyDir::open(out).map_err(CliError::Study)?;
     let progress = crate::progress::StudyProgress::new(quiet);
-    let summary = run_study(&runs, out, shard, threads, &progress, &baseline, |r| {
-        simulate_run(params, r)
-    })
-    .map_err(CliError::Study)?;
-    let complete = summary.records.len() == runs.len();
-    let written = if complete {
-        outputs(&summary.records, Some(&config.design), stem, out)?
+    let summary = s
+        .observer(&progress)
+        .run(&mut sink, |spec| {
+            simulate_run(&config.params, spec, &responses)
+        })
+        .map_err(CliError::Study)?;
+    // The regression describes the whole design: only once every run is in the folder
+    // (this shard's or merged ones).
+    let (_, all) =
+        hdi::study::read_runs(&out.join(hdi::study::RUNS_CSV)).map_err(CliError::Study)?;
+    let written = if all.len() == config.runs.len() {
+        outputs(&all, config.runs.len(), Some(&config.design), stem, out)?
     } else {
         Vec::new()
     };
+    drop(sink);
     Ok(StudyReport { summary, written })
 }
 
-/// Joins the shards' `runs.csv` into `out`, then writes the regression and, given the
-/// study's config, its one-factor plots.
+/// Joins the shards of `m` into `m.out` (checked against `config`'s design and
+/// parameters when given), then writes the regression and, given the config, its
+/// one-factor plots. Returns (runs joined, runs in the design) and the files written.
 ///
 /// # Errors
-/// [`CliError::OutDir`], or [`CliError::Study`] for shards that disagree or files
-/// that cannot be read or written.
-pub fn merge(
-    shards: &[PathBuf],
-    out: &Path,
-    design: Option<&Design>,
-    stem: &str,
-) -> Result<(Vec<RunRecord>, Vec<PathBuf>), CliError> {
-    std::fs::create_dir_all(out).map_err(|source| CliError::OutDir {
-        path: out.to_owned(),
-        source,
-    })?;
-    let records = hdi::study::merge(shards, out).map_err(CliError::Study)?;
-    let written = outputs(&records, design, stem, out)?;
-    Ok((records, written))
+/// [`CliError::Study`] for shards of another study, missing runs (without
+/// `--partial`), files that cannot be read or written.
+fn merge(
+    m: &MergeArgs,
+    config: Option<&StudyConfig>,
+) -> Result<((usize, usize), Vec<PathBuf>), CliError> {
+    let expected = config.map(StudyConfig::manifest).transpose()?;
+    let merged = hdi::study::merge(&m.shards, &m.out, expected.as_ref(), m.partial)
+        .map_err(CliError::Study)?;
+    let design = config
+        .map(|c| c.design.clone())
+        .or_else(|| merged.manifest.design.clone());
+    let written = outputs(
+        &merged.records,
+        merged.design_runs(),
+        design.as_ref(),
+        &stem(m.config.as_deref()),
+        &m.out,
+    )?;
+    Ok(((merged.records.len(), merged.design_runs()), written))
 }
 
-/// `regression.json`, `regression.md`, `coefficients.svg`, and for a one-factor design
-/// `<stem>.svg` (z1max) and `<stem>_pressure.svg`.
+/// Writes `regression.json`, `regression.md`, `coefficients.svg` and, for a one-factor
+/// design, `<stem>.svg` (z1max) and `<stem>_pressure.svg`, as a set: each is drawn
+/// in full before any is renamed into place, and regression files of an earlier set
+/// that this one cannot replace (no regression can be fitted) are removed, so that
+/// the folder never holds outputs of other rows. `design_runs` is the design's size
+/// (more than the records for a partial merge, which the outputs then say).
 fn outputs(
     records: &[RunRecord],
+    design_runs: usize,
     design: Option<&Design>,
     stem: &str,
     out: &Path,
 ) -> Result<Vec<PathBuf>, CliError> {
-    let mut written = Vec::new();
+    let staging = tempfile::Builder::new()
+        .prefix(".hdi-outputs-")
+        .tempdir_in(out)
+        .map_err(|source| CliError::OutDir {
+            path: out.to_owned(),
+            source,
+        })?;
+    let stage = |name: &str| staging.path().join(name);
+    let mut names: Vec<String> = Vec::new();
     // A one-factor design holds six factors constant: the regression drops them and
     // says so; a design with fewer usable runs than unknowns has no regression.
     match TableOne::fit(records, &Filter::default()) {
-        Ok(table) => {
-            for (name, result) in [
-                (
-                    "regression.json",
-                    table.write_json(&out.join("regression.json")),
-                ),
-                (
-                    "regression.md",
-                    table.write_markdown(&out.join("regression.md")),
-                ),
-                (
-                    "coefficients.svg",
-                    plot_coefficients(&out.join("coefficients.svg"), &table),
-                ),
-            ] {
-                result.map_err(CliError::Study)?;
-                written.push(out.join(name));
-            }
+        Ok(mut table) => {
+            table.design_runs = design_runs;
+            table
+                .write_json(&stage("regression.json"))
+                .map_err(CliError::Study)?;
+            table
+                .write_markdown(&stage("regression.md"))
+                .map_err(CliError::Study)?;
+            plot_coefficients(&stage("coefficients.svg"), &table).map_err(CliError::Study)?;
+            names.extend(REGRESSION_FILES.map(str::to_owned));
         }
         Err(e) => eprintln!("note: no regression: {e}"),
     }
@@ -147,19 +435,24 @@ fn outputs(
             (Response::Z1max, ""),
             (Response::ContactPressure, "_pressure"),
         ] {
-            let path = out.join(format!("{stem}{suffix}.svg"));
+            let name = format!("{stem}{suffix}.svg");
             let what = match response {
                 Response::Z1max => "maximum bouncing height of pad 1",
                 Response::ContactPressure => "maximum contact pressure of pad 1",
             };
             let lines = by.map_or_else(String::new, |b| format!(", one line per {}", b.symbol()));
+            let partial = if records.len() < design_runs {
+                format!(" ({} of {} runs)", records.len(), design_runs)
+            } else {
+                String::new()
+            };
             let title = format!(
-                "{stem}: {what} against {} ({}){lines}",
+                "{stem}: {what} against {} ({}){lines}{partial}",
                 factor.description().to_lowercase(),
                 factor.symbol()
             );
-            plot_one_factor(
-                &path,
+            match plot_one_factor(
+                &stage(&name),
                 records,
                 &OneFactorPlot {
                     x: *factor,
@@ -167,9 +460,31 @@ fn outputs(
                     response,
                     title,
                 },
-            )
-            .map_err(CliError::Study)?;
-            written.push(path);
+            ) {
+                Ok(()) => names.push(name),
+                // Every run failed: nothing to draw, and no stale figure either.
+                Err(StudyError::Plot { message, .. }) => {
+                    eprintln!("note: no {name}: {message}");
+                    let _ = std::fs::remove_file(out.join(&name));
+                }
+                Err(e) => return Err(CliError::Study(e)),
+            }
+        }
+    }
+    // Everything is drawn: now move the set into place, and drop what it replaces
+    // without a new version.
+    let mut written = Vec::new();
+    for name in &names {
+        let target = out.join(name);
+        std::fs::rename(stage(name), &target).map_err(|source| CliError::Write {
+            path: target.clone(),
+            source,
+        })?;
+        written.push(target);
+    }
+    for name in REGRESSION_FILES {
+        if !names.iter().any(|n| n == name) {
+            let _ = std::fs::remove_file(out.join(name));
         }
     }
     Ok(written)

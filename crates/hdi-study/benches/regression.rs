@@ -19,7 +19,7 @@ fn benches(c: &mut Criterion) {
         })
         .collect();
     c.bench_function("fit_power_law 200", |b| {
-        b.iter(|| fit_power_law(black_box(&samples), Response::Z1max).unwrap());
+        b.iter(|| fit_power_law(black_box(&samples), Response::Z1max.name()).unwrap());
     });
 }
 

@@ -9,8 +9,7 @@ use std::collections::BTreeMap;
 
 /// One run of a study: its index, its surface seed, and the factors it sets
 /// away from the baseline.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunSpec {
     /// Position in the design, from 0; the key of `runs.csv`.
     pub index: usize,
@@ -39,8 +38,11 @@ impl RunSpec {
     }
 }
 
-/// A design of runs as read from a config; every value in the factors'
-/// display units ([`Factor::display_unit`]: nm, m/s, -, -, mg, mN, mJ/m², nm).
+/// A design of runs. Every value is SI, as everywhere in the API (its serde form, kept
+/// in a study's manifest, is SI too). A study config writes the values in the factors'
+/// display units ([`Factor::display_unit`]: nm, m/s, -, -, mg, mN, mJ/m², nm), which
+/// [`Design::from_toml_str`] converts; [`Design::from_display`] converts a design
+/// written in them from code.
 ///
 /// In TOML (as the `[design]` table of a study config, see
 /// [`Design::from_toml_str`]):
@@ -73,12 +75,8 @@ impl RunSpec {
 /// ranges = { mass = [0.3, 3] }         # optional, default model.md §10
 /// sample_seed = 11                     # optional, default `seed`
 /// ```
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)
-)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Design {
     /// A factor over its levels, optionally crossed with a second factor's
     /// levels, the others at the baseline (paper Figs. 8–11).
@@ -87,32 +85,32 @@ pub enum Design {
         seed: u64,
         /// The factor on the x axis.
         factor: Factor,
-        /// Its levels, display units.
+        /// Its levels, SI.
         levels: Vec<f64>,
         /// The second factor (one line each of its levels).
-        #[cfg_attr(feature = "serde", serde(default))]
+        #[serde(default)]
         by: Option<Factor>,
-        /// The second factor's levels, display units.
-        #[cfg_attr(feature = "serde", serde(default))]
+        /// The second factor's levels, SI.
+        #[serde(default)]
         by_levels: Vec<f64>,
         /// Runs (seeds) per point, ≥ 1; default 1.
-        #[cfg_attr(feature = "serde", serde(default = "one"))]
+        #[serde(default = "one")]
         replicates: usize,
-        /// Factors set away from the baseline in every run, display units.
-        #[cfg_attr(feature = "serde", serde(default))]
+        /// Factors set away from the baseline in every run, SI.
+        #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
     },
     /// Every combination of the given factors' levels.
     Factorial {
         /// Study seed.
         seed: u64,
-        /// Levels of each factor, display units.
+        /// Levels of each factor, SI.
         levels: BTreeMap<Factor, Vec<f64>>,
         /// Runs (seeds) per point, ≥ 1; default 1.
-        #[cfg_attr(feature = "serde", serde(default = "one"))]
+        #[serde(default = "one")]
         replicates: usize,
-        /// Factors set away from the baseline in every run, display units.
-        #[cfg_attr(feature = "serde", serde(default))]
+        /// Factors set away from the baseline in every run, SI.
+        #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
     },
     /// A Latin hypercube in the logarithms of the factors' ranges.
@@ -122,26 +120,24 @@ pub enum Design {
         /// Number of runs, ≥ 2.
         runs: usize,
         /// The factors sampled; default all eight.
-        #[cfg_attr(feature = "serde", serde(default = "all_factors"))]
+        #[serde(default = "all_factors")]
         factors: Vec<Factor>,
-        /// Ranges that replace model.md §10's, display units `[low, high]`.
-        #[cfg_attr(feature = "serde", serde(default))]
+        /// Ranges that replace model.md §10's, SI `[low, high]`.
+        #[serde(default)]
         ranges: BTreeMap<Factor, [f64; 2]>,
         /// Seed of the sampling; default the study seed.
-        #[cfg_attr(feature = "serde", serde(default))]
+        #[serde(default)]
         sample_seed: Option<u64>,
-        /// Factors set away from the baseline in every run, display units.
-        #[cfg_attr(feature = "serde", serde(default))]
+        /// Factors set away from the baseline in every run, SI.
+        #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
     },
 }
 
-#[cfg(feature = "serde")]
 fn one() -> usize {
     1
 }
 
-#[cfg(feature = "serde")]
 fn all_factors() -> Vec<Factor> {
     Factor::ALL.to_vec()
 }
@@ -151,6 +147,31 @@ fn all_factors() -> Vec<Factor> {
 #[derive(serde::Deserialize)]
 struct DesignTable {
     design: Design,
+}
+
+/// 1-based line of `key = …` in the `[design]` table of a TOML text.
+#[cfg(feature = "config")]
+fn design_key_line(text: &str, key: &str) -> Option<usize> {
+    let mut inside = false;
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if l.starts_with('[') {
+            inside = l.trim_matches(['[', ']', ' ']) == "design";
+        } else if inside && l.split('=').next().is_some_and(|k| k.trim() == key) {
+            return Some(i + 1);
+        }
+    }
+    None
+}
+
+/// 1-based line of byte `offset` in `text`.
+#[cfg(feature = "config")]
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 impl Design {
@@ -163,11 +184,125 @@ impl Design {
     /// with an unknown key, kind or factor; the message names key and line.
     #[cfg(feature = "config")]
     pub fn from_toml_str(s: &str) -> Result<Design, StudyError> {
-        toml::from_str::<DesignTable>(s)
+        let design = toml::from_str::<DesignTable>(s)
             .map(|t| t.design)
-            .map_err(|e| StudyError::ConfigParse {
-                message: e.to_string().trim_end().to_string(),
-            })
+            .map_err(|e| {
+                let message = crate::record::one_line(e.message());
+                // The design is a tagged enum, which serde reads from a buffer: the span
+                // is the table's. An unknown key is found by its name instead.
+                let named = message
+                    .strip_prefix("unknown field `")
+                    .and_then(|m| m.split('`').next())
+                    .and_then(|key| design_key_line(s, key));
+                StudyError::ConfigParse {
+                    line: named.unwrap_or_else(|| e.span().map_or(1, |sp| line_of(s, sp.start))),
+                    message,
+                }
+            })?;
+        // Check the values as written, so that an error shows the config's number.
+        design.check_values()?;
+        Ok(design.from_display())
+    }
+
+    /// Checks that every level, range and fixed value is finite and positive, naming
+    /// the key and the value as given.
+    fn check_values(&self) -> Result<(), StudyError> {
+        let all = |key: &str, v: &[f64]| v.iter().try_for_each(|&x| check_positive(key, x));
+        let fixed = |m: &BTreeMap<Factor, f64>| {
+            m.iter()
+                .try_for_each(|(f, &v)| check_positive(&format!("design.fixed.{f}"), v))
+        };
+        match self {
+            Design::Grid {
+                levels,
+                by_levels,
+                fixed: fx,
+                ..
+            } => {
+                all("design.levels", levels)?;
+                all("design.by_levels", by_levels)?;
+                fixed(fx)
+            }
+            Design::Factorial {
+                levels, fixed: fx, ..
+            } => {
+                for (f, l) in levels {
+                    all(&format!("design.levels.{f}"), l)?;
+                }
+                fixed(fx)
+            }
+            Design::Lhs {
+                ranges, fixed: fx, ..
+            } => {
+                for (f, r) in ranges {
+                    all(&format!("design.ranges.{f}"), r)?;
+                }
+                fixed(fx)
+            }
+        }
+    }
+
+    /// The same design with every value read as display units and converted to SI
+    /// ([`Factor::from_display`]): the form of a study config, from code.
+    #[must_use]
+    pub fn from_display(self) -> Design {
+        let conv = |f: Factor, v: Vec<f64>| -> Vec<f64> {
+            v.into_iter().map(|x| f.from_display(x)).collect()
+        };
+        let fixed_si = |m: BTreeMap<Factor, f64>| -> BTreeMap<Factor, f64> {
+            m.into_iter().map(|(f, v)| (f, f.from_display(v))).collect()
+        };
+        match self {
+            Design::Grid {
+                seed,
+                factor,
+                levels,
+                by,
+                by_levels,
+                replicates,
+                fixed,
+            } => Design::Grid {
+                seed,
+                factor,
+                levels: conv(factor, levels),
+                by,
+                by_levels: match by {
+                    Some(b) => conv(b, by_levels),
+                    None => by_levels,
+                },
+                replicates,
+                fixed: fixed_si(fixed),
+            },
+            Design::Factorial {
+                seed,
+                levels,
+                replicates,
+                fixed,
+            } => Design::Factorial {
+                seed,
+                levels: levels.into_iter().map(|(f, l)| (f, conv(f, l))).collect(),
+                replicates,
+                fixed: fixed_si(fixed),
+            },
+            Design::Lhs {
+                seed,
+                runs,
+                factors,
+                ranges,
+                sample_seed,
+                fixed,
+            } => Design::Lhs {
+                seed,
+                runs,
+                factors,
+                ranges: ranges
+                    .into_iter()
+                    .map(|(f, [lo, hi])| (f, [f.from_display(lo), f.from_display(hi)]))
+                    .collect(),
+                sample_seed,
+                fixed: fixed_si(fixed),
+            },
+        }
     }
 
     /// The study seed.
@@ -192,15 +327,15 @@ impl Design {
             m.iter()
                 .map(|(&f, &v)| {
                     check_positive(&format!("design.fixed.{f}"), v)?;
-                    Ok((f, f.from_display(v)))
+                    Ok((f, v))
                 })
                 .collect()
         };
-        let si = |f: Factor, key: &str, v: &[f64]| -> Result<Vec<f64>, StudyError> {
+        let si = |_: Factor, key: &str, v: &[f64]| -> Result<Vec<f64>, StudyError> {
             v.iter()
                 .map(|&x| {
                     check_positive(key, x)?;
-                    Ok(f.from_display(x))
+                    Ok(x)
                 })
                 .collect()
         };
@@ -271,7 +406,7 @@ impl Design {
                                 let key = format!("design.ranges.{f}");
                                 check_positive(&key, lo)?;
                                 check_positive(&key, hi)?;
-                                (f.from_display(lo), f.from_display(hi))
+                                (lo, hi)
                             }
                             None => f.range(),
                         };
@@ -303,6 +438,19 @@ impl Design {
         Ok(runs)
     }
 
+    /// The factors the design sets in its runs: those it varies, then those it fixes.
+    #[must_use]
+    pub fn sets(&self) -> Vec<Factor> {
+        let fixed = match self {
+            Design::Grid { fixed, .. }
+            | Design::Factorial { fixed, .. }
+            | Design::Lhs { fixed, .. } => fixed,
+        };
+        let mut all = self.varied();
+        all.extend(fixed.keys().copied());
+        all
+    }
+
     /// The factors the design varies (x axis first for a grid, then `by`).
     #[must_use]
     pub fn varied(&self) -> Vec<Factor> {
@@ -311,6 +459,25 @@ impl Design {
             Design::Factorial { levels, .. } => levels.keys().copied().collect(),
             Design::Lhs { factors, .. } => factors.clone(),
         }
+    }
+}
+
+/// The most runs a design may have: ten million. A study holds every run's spec and
+/// record in memory (some 200 bytes each, 2 GB at this size) and each run is a
+/// simulation of a tenth of a second or more: a larger design is a mistake, not a
+/// study.
+pub const MAX_RUNS: usize = 10_000_000;
+
+/// [`StudyError::TooLarge`] past [`MAX_RUNS`], before anything is allocated.
+fn check_size(runs: usize, hint: &'static str) -> Result<(), StudyError> {
+    if runs > MAX_RUNS {
+        Err(StudyError::TooLarge {
+            runs,
+            max: MAX_RUNS,
+            hint,
+        })
+    } else {
+        Ok(())
     }
 }
 
@@ -401,8 +568,13 @@ pub fn factorial(
             return Err(StudyError::config("design.levels", f, "each factor once"));
         }
     }
-    let points: usize = levels.iter().map(|(_, l)| l.len()).product();
-    let mut runs = Vec::with_capacity(points * replicates);
+    let total = levels
+        .iter()
+        .try_fold(replicates, |n, (_, l)| n.checked_mul(l.len()))
+        .unwrap_or(usize::MAX);
+    check_size(total, "fewer levels or replicates")?;
+    let points = total / replicates;
+    let mut runs = Vec::with_capacity(total);
     for p in 0..points {
         // Mixed-radix digits of p, the last factor fastest.
         let mut rest = p;
@@ -446,6 +618,7 @@ pub fn latin_hypercube(
     if runs < 2 {
         return Err(StudyError::config("design.runs", runs, ">= 2"));
     }
+    check_size(runs, "lower design.runs")?;
     if factors.is_empty() {
         return Err(StudyError::config(
             "design.factors",
@@ -552,7 +725,7 @@ mod tests {
             "{e}"
         );
         let bad = "[design]\nkind = \"grid\"\nseed = 1\nfactor = \"rms\"\nlevels = [1, -2]\n";
-        let e = Design::from_toml_str(bad).unwrap().runs().unwrap_err();
+        let e = Design::from_toml_str(bad).unwrap_err();
         assert_eq!(
             e.to_string(),
             "bad design: `design.levels` = -2, valid: finite and > 0"

@@ -17,9 +17,11 @@ pub enum StudyError {
         valid: String,
     },
     /// A design config that does not parse (unknown key, wrong type, bad TOML).
-    #[error("bad design config: {message}")]
+    #[error("bad design config, line {line}: {message}")]
     ConfigParse {
-        /// The parser's message (it names the key and the line).
+        /// 1-based line of the config where the parser stopped.
+        line: usize,
+        /// The parser's message, on one line (it names the key).
         message: String,
     },
     /// Reading, writing or renaming a file failed.
@@ -74,7 +76,7 @@ pub enum StudyError {
     },
     /// Too few usable runs for the fit: at least one more than the number of
     /// coefficients is needed for a residual variance.
-    #[error("too few runs for {response}: {usable} usable, need at least {needed}")]
+    #[error("too few runs for {response}: {usable} runs to fit, {needed} needed")]
     TooFewRuns {
         /// The response being fitted.
         response: String,
@@ -82,6 +84,66 @@ pub enum StudyError {
         usable: usize,
         /// The least number of runs that gives one residual degree of freedom.
         needed: usize,
+    },
+    /// No factor varies over the usable runs: there is no exponent to fit (a design of
+    /// one level, or runs that all failed but one point).
+    #[error(
+        "no factor varies over the {usable} usable runs of {response}: a fit needs a design that varies at least one factor"
+    )]
+    NothingVaries {
+        /// The response being fitted.
+        response: String,
+        /// The runs that passed the filter.
+        usable: usize,
+    },
+    /// A study folder (or sink) holds another study than the one asked for: other
+    /// parameters, another design, other responses. Nothing was run or written.
+    #[error("{path} holds another study: {differences}")]
+    Mismatch {
+        /// The folder or file.
+        path: PathBuf,
+        /// What differs, with the two values of each key, on one line.
+        differences: String,
+    },
+    /// Another process holds the study folder's lock.
+    #[error(
+        "{path} is in use by another study or merge (pid {holder}); wait for it, or use another folder"
+    )]
+    Locked {
+        /// The folder.
+        path: PathBuf,
+        /// The pid written in the lock file by its holder.
+        holder: String,
+    },
+    /// A `study.json` that does not parse.
+    #[error("{path}: not a study manifest: {message}")]
+    Manifest {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message, on one line.
+        message: String,
+    },
+    /// A merge of shards that do not hold every run of the design.
+    #[error(
+        "the shards hold {found} of the design's {expected} runs; missing: {missing} (run them, or merge with --partial)"
+    )]
+    Incomplete {
+        /// Runs found.
+        found: usize,
+        /// Runs in the design.
+        expected: usize,
+        /// The missing indices, as ranges (`3, 7-9`).
+        missing: String,
+    },
+    /// A design larger than a study can hold.
+    #[error("the design has {runs} runs, more than the {max} a study allows: {hint}")]
+    TooLarge {
+        /// Runs the design asks for (saturated at `usize::MAX`).
+        runs: usize,
+        /// The most a study allows.
+        max: usize,
+        /// What to change.
+        hint: &'static str,
     },
     /// Drawing a plot failed.
     #[error("plot {path}: {message}")]

@@ -10,9 +10,10 @@ use std::str::FromStr;
 /// Values are SI on plain `f64`; [`Factor::from_display`] and
 /// [`Factor::to_display`] convert from and to the
 /// units of the paper's figures and of design configs (nm, mg, mN, mJ/m²).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum Factor {
     /// x1: rms of the undulation σ \[m\].
     Rms,
@@ -240,8 +241,7 @@ impl FromStr for Factor {
 
 /// The values of the eight factors that a run does not set (SI, one a
 /// factor), supplied by whoever turns a run into a simulation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Baseline {
     values: [f64; 8],
 }
@@ -302,7 +302,11 @@ pub(crate) fn check_positive(key: &str, value: f64) -> Result<(), StudyError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(StudyError::config(key, value, "finite and > 0"))
+        Err(StudyError::config(
+            key,
+            crate::record::fmt_f64(value),
+            "finite and > 0",
+        ))
     }
 }
 
@@ -315,7 +319,6 @@ mod tests {
         for (i, f) in Factor::ALL.into_iter().enumerate() {
             assert_eq!(f.index(), i);
             assert_eq!(f.name().parse::<Factor>().unwrap(), f);
-            #[cfg(feature = "serde")]
             assert_eq!(
                 serde_json::to_string(&f).unwrap(),
                 format!("\"{}\"", f.name())

@@ -180,10 +180,12 @@ type Lines = BTreeMap<u64, (f64, Vec<(f64, f64, f64, f64)>)>;
 fn lines(records: &[RunRecord], plot: &OneFactorPlot) -> Lines {
     let mut groups: BTreeMap<u64, BTreeMap<u64, Vec<f64>>> = BTreeMap::new();
     for r in records {
-        let Some(o) = r.outcome() else { continue };
+        let Some(raw) = r.output(plot.response.name()) else {
+            continue;
+        };
         let y = match plot.response {
-            Response::Z1max => o.z1max * 1e9,
-            Response::ContactPressure => o.max_contact_pressure * 1e-6,
+            Response::Z1max => raw * 1e9,
+            Response::ContactPressure => raw * 1e-6,
         };
         if !y.is_finite() {
             continue;

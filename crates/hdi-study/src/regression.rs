@@ -3,15 +3,23 @@
 use crate::{Factor, Response, RunRecord, StudyError};
 use nalgebra::{DMatrix, DVector};
 
-/// Which runs enter the fit (model.md §11).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+/// Which runs enter the fit (model.md §11): those whose output `z1max` lies between
+/// two bounds.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Filter {
     /// Lower bound on z1max, exclusive \[m\]; default 0 (the logarithm needs a
     /// positive height: a pad that never left the disk has z1max ≤ 0).
     pub z1max_min: f64,
     /// Upper bound on z1max, exclusive \[m\]; default 10 nm (paper §VII).
     pub z1max_max: f64,
+}
+
+impl Filter {
+    /// Every run that finished, whatever its z1max (the runs need not record one).
+    pub const NONE: Filter = Filter {
+        z1max_min: f64::NEG_INFINITY,
+        z1max_max: f64::INFINITY,
+    };
 }
 
 impl Default for Filter {
@@ -24,20 +32,19 @@ impl Default for Filter {
 }
 
 /// How many runs the filter left out, and why.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Exclusions {
     /// Runs that failed.
     pub failed: usize,
-    /// Runs with z1max outside the filter's bounds (or not finite).
+    /// Runs with z1max outside the filter's bounds (or not finite, or not recorded
+    /// while the filter has bounds).
     pub outside_filter: usize,
     /// Runs whose response is not finite and positive (no logarithm).
     pub non_positive_response: usize,
 }
 
 /// One fitted exponent `a_i` of `log y = a_0 + Σ a_i log x_i`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Coefficient {
     /// The factor `x_i`.
     pub factor: Factor,
@@ -48,13 +55,12 @@ pub struct Coefficient {
     /// `a_i / max_j |a_j|` over the fitted factors (paper Fig. 12 shows its
     /// magnitude) \[-\].
     pub normalized: f64,
-    /// The paper's value (Table I) \[-\].
-    pub paper: f64,
+    /// The paper's value (Table I) \[-\], for its two responses.
+    pub paper: Option<f64>,
 }
 
 /// A factor left out of the fit because it did not vary over the runs.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dropped {
     /// The factor.
     pub factor: Factor,
@@ -66,11 +72,10 @@ pub struct Dropped {
 
 /// The least-squares fit of `ln y = a_0 + Σ a_i ln x_i` (paper eq. 13) for one
 /// response, with `x_i` in SI.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Regression {
-    /// The response `y`.
-    pub response: Response,
+    /// The response `y`: the name of a recorded output.
+    pub response: String,
     /// Runs in the fit.
     pub n: usize,
     /// Residual degrees of freedom, `n − p − 1` for `p` fitted factors.
@@ -100,32 +105,33 @@ impl Regression {
     }
 }
 
-/// Fits the response over the runs that pass `filter` (model.md §11: status
-/// ok, `z1max_min < z1max < z1max_max`, and a positive response).
+/// Fits the recorded output `response` over the runs that pass `filter` (model.md
+/// §11: status ok, `z1max_min < z1max < z1max_max`, and a positive response).
 ///
 /// # Errors
 ///
 /// As [`fit_power_law`].
 pub fn regress(
     records: &[RunRecord],
-    response: Response,
+    response: &str,
     filter: &Filter,
 ) -> Result<Regression, StudyError> {
     let mut excluded = Exclusions::default();
     let mut samples = Vec::new();
+    let bounded = *filter != Filter::NONE;
     for r in records {
-        let Some(o) = r.outcome() else {
+        let Some(o) = r.outputs() else {
             excluded.failed += 1;
             continue;
         };
-        if !(o.z1max > filter.z1max_min && o.z1max < filter.z1max_max) {
-            excluded.outside_filter += 1;
-            continue;
+        if bounded {
+            let z = o.get("z1max").unwrap_or(f64::NAN);
+            if !(z > filter.z1max_min && z < filter.z1max_max) {
+                excluded.outside_filter += 1;
+                continue;
+            }
         }
-        let y = match response {
-            Response::Z1max => o.z1max,
-            Response::ContactPressure => o.max_contact_pressure,
-        };
+        let y = o.get(response).unwrap_or(f64::NAN);
         if !(y.is_finite() && y > 0.0) {
             excluded.non_positive_response += 1;
             continue;
@@ -147,12 +153,13 @@ pub fn regress(
 /// # Errors
 ///
 /// [`StudyError::TooFewRuns`] for fewer than `p + 2` samples,
+/// [`StudyError::NothingVaries`] when no factor varies over them,
 /// [`StudyError::RankDeficient`] when the varying factors are collinear in
 /// log space, [`StudyError::Config`] for a sample value that is not finite and
 /// positive or a response constant over the samples (R is then undefined).
 pub fn fit_power_law(
     samples: &[([f64; 8], f64)],
-    response: Response,
+    response: &str,
 ) -> Result<Regression, StudyError> {
     for (x, y) in samples {
         for f in Factor::ALL {
@@ -178,6 +185,12 @@ pub fn fit_power_law(
         }
     }
     let p = varying.len();
+    if n >= 2 && p == 0 {
+        return Err(StudyError::NothingVaries {
+            response: response.to_string(),
+            usable: n,
+        });
+    }
     if n < p + 2 || n < 2 {
         return Err(StudyError::TooFewRuns {
             response: response.to_string(),
@@ -269,11 +282,11 @@ pub fn fit_power_law(
             value: a[j],
             std_error: cov_a(j, j).max(0.0).sqrt(),
             normalized: if a_max > 0.0 { a[j] / a_max } else { 0.0 },
-            paper: f.paper_coefficient(response),
+            paper: Response::from_name(response).map(|r| f.paper_coefficient(r)),
         })
         .collect();
     Ok(Regression {
-        response,
+        response: response.to_owned(),
         n,
         dof,
         intercept,
@@ -315,7 +328,7 @@ mod tests {
                 (x, (1.0 + 2.0 * lx + r).exp())
             })
             .collect();
-        let fit = fit_power_law(&samples, Response::Z1max).unwrap();
+        let fit = fit_power_law(&samples, "z1max").unwrap();
         assert_eq!((fit.n, fit.dof, fit.dropped.len()), (3, 1, 7));
         let c = fit.coefficients[0];
         // Round-off of a 3×1 fit: a few ulps of values near 1.

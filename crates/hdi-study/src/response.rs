@@ -3,9 +3,10 @@
 use std::fmt;
 
 /// A response `y_k` of the paper's regression (paper §VII).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum Response {
     /// y1: maximum bouncing height of pad 1, z1max = max_t g_1(t) \[m\].
     Z1max,
@@ -24,6 +25,12 @@ impl Response {
             Response::Z1max => "z1max",
             Response::ContactPressure => "max_contact_pressure",
         }
+    }
+
+    /// The response named `name` ([`Response::name`]), if it is one of the paper's.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Response> {
+        Response::ALL.into_iter().find(|r| r.name() == name)
     }
 
     /// The paper's words for it (Table I).

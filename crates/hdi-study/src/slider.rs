@@ -1,13 +1,14 @@
 //! The glue between a study and the slider model: a [`RunSpec`]'s factors set on
-//! [`hdi_slider::Params`], its seed on the surface, and the run's summary as an
-//! [`Outcome`].
+//! [`hdi_slider::Params`], its seed on the surface, the run's responses, and the
+//! study's identity (the full parameters of every run).
 
-use hdi_slider::{Params, Regime, Simulation, regime_index};
+use hdi_slider::{Params, Regime, Run, Simulation, regime_index};
 
 use crate::design::RunSpec;
 use crate::error::StudyError;
+use crate::execute::Study;
 use crate::factor::{Baseline, Factor};
-use crate::record::Outcome;
+use crate::record::Fingerprint;
 
 /// The value \[SI\] of `factor` in `params`: σ = `surface.rms` \[m\], V = `disk.velocity`
 /// \[m/s\], λ* = `surface.lambda_star` \[-\], ζ = `contact.damping_ratio` \[-\],
@@ -24,6 +25,22 @@ pub fn factor_value(params: &Params, factor: Factor) -> f64 {
         Factor::Load => params.suspension.load,
         Factor::SurfaceEnergy => params.lubricant.surface_energy,
         Factor::Thickness => params.lubricant.thickness,
+    }
+}
+
+/// The dotted config key of the parameter that `factor` sets (`surface.rms`, …): what
+/// a study refuses to take from a config table or `--set` when its design varies it.
+#[must_use]
+pub fn factor_key(factor: Factor) -> &'static str {
+    match factor {
+        Factor::Rms => "surface.rms",
+        Factor::Velocity => "disk.velocity",
+        Factor::LambdaStar => "surface.lambda_star",
+        Factor::DampingRatio => "contact.damping_ratio",
+        Factor::Mass => "slider.mass",
+        Factor::Load => "suspension.load",
+        Factor::SurfaceEnergy => "lubricant.surface_energy",
+        Factor::Thickness => "lubricant.thickness",
     }
 }
 
@@ -62,24 +79,109 @@ pub fn run_params(params: &Params, spec: &RunSpec) -> Params {
     p
 }
 
-/// Runs one simulation of a study: builds the run's disk, integrates, and reports
-/// z1max, the peak contact pressure and the contact fraction of pad 1.
+/// The fingerprint of a run's full parameters: FNV-1a of their JSON (every field, in
+/// the order of the structs, floats in shortest round-trip form), so two runs share a
+/// fingerprint exactly when they run with the same parameters, on any machine.
+#[must_use]
+pub fn fingerprint(params: &Params) -> Fingerprint {
+    Fingerprint::of(params_json(params).as_bytes())
+}
+
+/// Every parameter as compact JSON (the canonical text of [`fingerprint`]).
+fn params_json(params: &Params) -> String {
+    // Params is numbers, strings, bools and arrays of them: this cannot fail.
+    serde_json::to_string(params).unwrap_or_default()
+}
+
+/// A named scalar of a finished run: one column of `runs.csv`, one response a study can
+/// fit.
+pub struct RunResponse {
+    /// The name (a column of `runs.csv`: letters, digits and `_`).
+    pub name: String,
+    /// Its value for a finished run, in SI.
+    pub of: Box<dyn Fn(&Run) -> f64 + Send + Sync>,
+}
+
+impl RunResponse {
+    /// The response `name` computed by `of`.
+    pub fn new(name: &str, of: impl Fn(&Run) -> f64 + Send + Sync + 'static) -> RunResponse {
+        RunResponse {
+            name: name.to_owned(),
+            of: Box::new(of),
+        }
+    }
+}
+
+impl std::fmt::Debug for RunResponse {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RunResponse")
+            .field("name", &self.name)
+            .finish_non_exhaustive()
+    }
+}
+
+/// The responses of the paper's study, the columns of `runs.csv` that `hdi study`
+/// writes: `z1max` \[m\] and `max_contact_pressure` \[Pa\] of pad 1 (the two of Table
+/// I), the fraction of the window pad 1 spends in contact `contact_fraction` \[-\], and
+/// the work, `steps` and `rhs_calls`.
+#[must_use]
+pub fn paper_responses() -> Vec<RunResponse> {
+    vec![
+        RunResponse::new("z1max", |r| r.summary.z1max),
+        RunResponse::new("max_contact_pressure", |r| r.summary.max_contact_pressure),
+        RunResponse::new("contact_fraction", |r| {
+            r.summary.pads[0].regime_fractions[regime_index(Regime::Contacting)]
+        }),
+        RunResponse::new("steps", |r| r.summary.work.steps as f64),
+        RunResponse::new("rhs_calls", |r| r.summary.work.rhs_calls as f64),
+    ]
+}
+
+/// Runs one simulation of a study: builds the run's disk, integrates, and evaluates
+/// `responses`.
 ///
 /// # Errors
 /// The slider's error, as text (a study records it with the run).
-pub fn simulate_run(params: &Params, spec: &RunSpec) -> Result<Outcome, String> {
-    let p = run_params(params, spec);
-    let run = Simulation::new(p)
+pub fn simulate_run(
+    params: &Params,
+    spec: &RunSpec,
+    responses: &[RunResponse],
+) -> Result<Vec<f64>, String> {
+    let run = Simulation::new(run_params(params, spec))
         .and_then(|s| s.run())
         .map_err(|e| e.to_string())?;
-    let s = &run.summary;
-    Ok(Outcome {
-        z1max: s.z1max,
-        max_contact_pressure: s.max_contact_pressure,
-        contact_fraction: s.pads[0].regime_fractions[regime_index(Regime::Contacting)],
-        steps: s.work.steps,
-        rhs_calls: s.work.rhs_calls,
-    })
+    Ok(responses.iter().map(|r| (r.of)(&run)).collect())
+}
+
+/// A study of the slider: `runs` over `params`, recording `responses`. Its identity is
+/// every key of `params` (the manifest's base) and each run's full parameters (its
+/// fingerprint), so a resume or a merge with any other parameter is refused. Run it
+/// with [`simulate_run`]:
+///
+/// ```no_run
+/// use hdi_slider::Params;
+/// use hdi_study::{Factor, StudyDir, grid, paper_responses, simulate_run, slider_study};
+/// let params = Params::paper_baseline();
+/// let runs = grid(1, Factor::LambdaStar, &[4.0, 10.0, 80.0], None, 3)?;
+/// let responses = paper_responses();
+/// let mut dir = StudyDir::open("out/fig8".as_ref())?;
+/// let summary = slider_study(&params, &runs, &responses)?
+///     .run(&mut dir, |spec| simulate_run(&params, spec, &responses))?;
+/// # Ok::<(), hdi_study::StudyError>(())
+/// ```
+///
+/// # Errors
+/// [`StudyError::Config`] for a factor of `params` that is not finite and positive.
+pub fn slider_study<'a>(
+    params: &Params,
+    runs: &'a [RunSpec],
+    responses: &[RunResponse],
+) -> Result<Study<'a>, StudyError> {
+    let baseline = baseline_of(params)?;
+    let names: Vec<&str> = responses.iter().map(|r| r.name.as_str()).collect();
+    let base = serde_json::to_value(params).unwrap_or_default();
+    Ok(Study::new(runs, baseline, &names)
+        .identity(base, |spec| fingerprint(&run_params(params, spec))))
 }
 
 #[cfg(test)]
@@ -103,5 +205,32 @@ mod tests {
             set_factor(&mut p, f, v);
             assert_eq!(factor_value(&p, f).to_bits(), v.to_bits());
         }
+    }
+
+    #[test]
+    fn every_factor_key_is_its_field() {
+        // The key's value in the params JSON is the factor's value.
+        let p = Params::paper_baseline();
+        let json = serde_json::to_value(&p).unwrap();
+        for f in Factor::ALL {
+            let (section, name) = factor_key(f).split_once('.').unwrap();
+            assert_eq!(
+                json[section][name].as_f64(),
+                Some(factor_value(&p, f)),
+                "{f}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_fingerprint_is_of_every_parameter() {
+        let p = Params::paper_baseline();
+        let mut q = p.clone();
+        assert_eq!(fingerprint(&p), fingerprint(&q));
+        q.contact.friction = 0.1;
+        assert_ne!(fingerprint(&p), fingerprint(&q));
+        let mut r = p.clone();
+        r.solver.duration = 1e-4;
+        assert_ne!(fingerprint(&p), fingerprint(&r));
     }
 }

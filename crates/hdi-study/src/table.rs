@@ -6,13 +6,15 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// The paper's Table I, ours: the fits of both responses over the same runs.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TableOne {
     /// The runs fitted.
     pub filter: Filter,
     /// Runs offered to the fit (all records, failed ones included).
     pub runs: usize,
+    /// Runs in the design; more than `runs` for a partial merge, whose outputs say so
+    /// ("8 of 12 runs"). [`TableOne::fit`] sets it to `runs`.
+    pub design_runs: usize,
     /// y1: the maximum bouncing height of pad 1.
     pub z1max: Regression,
     /// y2: the maximum contact pressure of pad 1.
@@ -29,8 +31,9 @@ impl TableOne {
         Ok(TableOne {
             filter: *filter,
             runs: records.len(),
-            z1max: regress(records, Response::Z1max, filter)?,
-            contact_pressure: regress(records, Response::ContactPressure, filter)?,
+            design_runs: records.len(),
+            z1max: regress(records, Response::Z1max.name(), filter)?,
+            contact_pressure: regress(records, Response::ContactPressure.name(), filter)?,
         })
     }
 
@@ -48,7 +51,6 @@ impl TableOne {
     /// # Errors
     ///
     /// [`StudyError::Io`] with the path.
-    #[cfg(feature = "serde")]
     pub fn write_json(&self, path: &Path) -> Result<(), StudyError> {
         let mut text = serde_json::to_string_pretty(self)
             .map_err(|e| StudyError::io(path, std::io::Error::other(e)))?;
@@ -74,6 +76,14 @@ impl TableOne {
         let hi = self.filter.z1max_max * 1e9;
         let lo = self.filter.z1max_min * 1e9;
         let _ = writeln!(s, "# Multiple regression coefficients (paper Table I)\n");
+        if self.runs < self.design_runs {
+            let _ = writeln!(
+                s,
+                "**Partial: {} of {} runs** of the design (a merge of incomplete shards); \
+                 the fit below is of those runs only.\n",
+                self.runs, self.design_runs
+            );
+        }
         let _ = writeln!(
             s,
             "Fit of `log y_k = a_0k + Σ a_ik log x_i` over the runs with {lo} nm < z1max < {hi} nm \
@@ -146,7 +156,7 @@ impl TableOne {
             let n = g
                 .coefficients
                 .iter()
-                .filter(|c| c.value.signum() == c.paper.signum())
+                .filter(|c| c.paper.is_some_and(|p| c.value.signum() == p.signum()))
                 .count();
             format!("{n} of {}", g.coefficients.len())
         };
@@ -162,7 +172,8 @@ impl TableOne {
             let _ = writeln!(
                 s,
                 "- {}: of {} runs, {} failed, {} outside the z1max filter, {} without a positive response.",
-                g.response.description(),
+                Response::from_name(&g.response)
+                    .map_or(g.response.clone(), |r| r.description().to_owned()),
                 self.runs,
                 ex.failed,
                 ex.outside_filter,

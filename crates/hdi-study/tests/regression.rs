@@ -1,8 +1,10 @@
 //! The log-log regression against synthetic power laws with known exponents.
 
+use std::sync::Arc;
+
 use hdi_study::{
-    Baseline, Factor, Filter, Outcome, Response, RunRecord, StudyError, fit_power_law,
-    latin_hypercube, regress,
+    Baseline, Factor, Filter, Fingerprint, Outputs, Response, RunRecord, StudyError, fit_power_law,
+    grid, latin_hypercube, regress,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -38,7 +40,7 @@ fn samples(n: usize, s: f64, seed: u64) -> Vec<([f64; 8], f64)> {
 
 #[test]
 fn noiseless_power_law_is_recovered_to_round_off() {
-    let fit = fit_power_law(&samples(40, 0.0, 1), Response::Z1max).unwrap();
+    let fit = fit_power_law(&samples(40, 0.0, 1), "z1max").unwrap();
     assert_eq!((fit.n, fit.dof, fit.coefficients.len()), (40, 31, 8));
     for c in &fit.coefficients {
         // ln x up to |21| and ln y up to ~|60|: round-off of a well-conditioned
@@ -69,7 +71,7 @@ fn noiseless_power_law_is_recovered_to_round_off() {
 #[test]
 fn noisy_power_law_is_recovered_within_three_standard_errors() {
     let s = 0.3; // lognormal noise, a factor e^0.3 ≈ 1.35 per run
-    let fit = fit_power_law(&samples(300, s, 2), Response::Z1max).unwrap();
+    let fit = fit_power_law(&samples(300, s, 2), "z1max").unwrap();
     for c in &fit.coefficients {
         let t = truth()[c.factor.index()];
         assert!((c.value - t).abs() < 3.0 * c.std_error, "{c:?} vs {t}");
@@ -100,7 +102,7 @@ fn standard_errors_match_the_scatter_of_repeated_fits() {
             .iter()
             .map(|&(x, y)| (x, y * f64::exp(noise.sample(&mut rng))))
             .collect();
-        let fit = fit_power_law(&noisy, Response::Z1max).unwrap();
+        let fit = fit_power_law(&noisy, "z1max").unwrap();
         for c in &fit.coefficients {
             values[c.factor.index()].push(c.value);
             ses[c.factor.index()] += c.std_error / m as f64;
@@ -133,7 +135,7 @@ fn constant_factors_are_dropped_with_a_note() {
             (x, 1e-9 * s.powi(3) * v.sqrt())
         })
         .collect();
-    let fit = fit_power_law(&samples, Response::Z1max).unwrap();
+    let fit = fit_power_law(&samples, "z1max").unwrap();
     let kept: Vec<Factor> = fit.coefficients.iter().map(|c| c.factor).collect();
     assert_eq!(kept, [Factor::Rms, Factor::Velocity]);
     assert_eq!(fit.dropped.len(), 6);
@@ -153,7 +155,7 @@ fn collinear_factors_are_a_typed_error() {
     for (x, _) in &mut s {
         x[Factor::Mass.index()] = 1.6e-6 * (x[0] / 1e-9).powi(2);
     }
-    let e = fit_power_law(&s, Response::Z1max).unwrap_err();
+    let e = fit_power_law(&s, "z1max").unwrap_err();
     assert!(
         matches!(
             e,
@@ -169,7 +171,7 @@ fn collinear_factors_are_a_typed_error() {
 
 #[test]
 fn too_few_runs_is_a_typed_error() {
-    let e = fit_power_law(&samples(9, 0.1, 6), Response::Z1max).unwrap_err();
+    let e = fit_power_law(&samples(9, 0.1, 6), "z1max").unwrap_err();
     assert!(
         matches!(
             e,
@@ -183,41 +185,39 @@ fn too_few_runs_is_a_typed_error() {
     );
 }
 
+/// A record with outputs z1max = `z` and max_contact_pressure = `p`.
+fn record(i: usize, x: [f64; 8], z: f64, p: f64) -> RunRecord {
+    let names: Arc<[String]> =
+        Arc::from(vec!["z1max".to_owned(), "max_contact_pressure".to_owned()]);
+    RunRecord {
+        index: i,
+        seed: i as u64,
+        fingerprint: Fingerprint(i as u64),
+        values: x,
+        result: Ok(Outputs::new(names, vec![z, p]).unwrap()),
+        wall_time: 0.0,
+    }
+}
+
 #[test]
 fn the_filter_keeps_0_to_10_nm_and_counts_the_rest() {
     let base = samples(20, 0.1, 7);
     let mut records: Vec<RunRecord> = base
         .iter()
         .enumerate()
-        .map(|(i, &(x, y))| RunRecord {
-            index: i,
-            seed: i as u64,
-            values: x,
-            result: Ok(Outcome {
-                z1max: y.min(9e-9),
-                max_contact_pressure: 4e7,
-                contact_fraction: 0.5,
-                steps: 1,
-                rhs_calls: 4,
-            }),
-            wall_time: 0.0,
-        })
+        .map(|(i, &(x, y))| record(i, x, y.min(9e-9), 4e7))
         .collect();
-    let set = |r: &mut RunRecord, z: f64, p: f64| {
-        if let Ok(o) = &mut r.result {
-            o.z1max = z;
-            o.max_contact_pressure = p;
-        }
-    };
+    let set = |r: &mut RunRecord, z: f64, p: f64| *r = record(r.index, r.values, z, p);
     set(&mut records[0], -1.35e-11, 4e7); // complete contact
     set(&mut records[1], 10e-9, 4e7); // the bound itself: out
     set(&mut records[2], 22.7e-9, 4e7);
     set(&mut records[3], 5e-9, 0.0); // no contact pressure: no logarithm
     records[4].result = Err("chattering".into());
-    let fit = regress(&records, Response::ContactPressure, &Filter::default()).unwrap_err();
+    let pressure = Response::ContactPressure.name();
+    let fit = regress(&records, pressure, &Filter::default()).unwrap_err();
     // The pressure is constant over the kept runs: no correlation to speak of.
     assert!(matches!(fit, StudyError::Config { .. }), "{fit}");
-    let z = regress(&records, Response::Z1max, &Filter::default());
+    let z = regress(&records, "z1max", &Filter::default());
     // 20 − 1 failed − 3 outside: 16 runs (run 3's zero pressure does not
     // matter to the z1max fit), 8 varying factors, 7 dof.
     let z = z.unwrap();
@@ -233,14 +233,51 @@ fn the_filter_keeps_0_to_10_nm_and_counts_the_rest() {
     let p = {
         let mut r = records.clone();
         for (k, rec) in r.iter_mut().enumerate() {
-            if let Ok(o) = &mut rec.result
-                && o.max_contact_pressure > 0.0
+            if let Some(z) = rec.output("z1max")
+                && rec.output(pressure).is_some_and(|p| p > 0.0)
             {
-                o.max_contact_pressure = 4e7 * (1.0 + k as f64);
+                *rec = record(k, rec.values, z, 4e7 * (1.0 + k as f64));
             }
         }
-        regress(&r, Response::ContactPressure, &Filter::default()).unwrap()
+        regress(&r, pressure, &Filter::default()).unwrap()
     };
     // The same 16, less run 3 whose pressure has no logarithm.
     assert_eq!((p.n, p.excluded.non_positive_response), (15, 1));
+    // A response the runs do not record has no usable run.
+    let e = regress(&records, "jumping_fraction", &Filter::default()).unwrap_err();
+    assert!(matches!(e, StudyError::TooFewRuns { usable: 0, .. }), "{e}");
+}
+
+#[test]
+fn a_design_that_varies_nothing_is_a_typed_error_not_a_panic() {
+    // A grid of one level, three replicates: three runs, no factor varies.
+    let runs = grid(1, Factor::LambdaStar, &[10.0], None, 3).unwrap();
+    let b = Baseline::model();
+    let records: Vec<RunRecord> = runs
+        .iter()
+        .map(|r| {
+            record(
+                r.index,
+                r.all_values(&b),
+                (1.0 + r.index as f64) * 1e-9,
+                4e7,
+            )
+        })
+        .collect();
+    let e = regress(&records, "z1max", &Filter::default()).unwrap_err();
+    assert!(
+        matches!(e, StudyError::NothingVaries { usable: 3, .. }),
+        "{e}"
+    );
+    // Every run failed: nothing to fit, said so.
+    let failed: Vec<RunRecord> = records
+        .into_iter()
+        .map(|mut r| {
+            r.result = Err("chattering".into());
+            r
+        })
+        .collect();
+    let e = regress(&failed, "z1max", &Filter::default()).unwrap_err();
+    assert!(matches!(e, StudyError::TooFewRuns { usable: 0, .. }), "{e}");
+    assert!(e.to_string().contains("0 runs to fit"), "{e}");
 }

@@ -3,7 +3,10 @@
 //! across threads as the docs say (issue 12).
 
 use hdi::prelude::*;
-use hdi::study::{Baseline, StudySummary, grid, run_params, run_study, simulate_run};
+use hdi::study::{
+    MemorySink, RunResponse, StudySummary, grid, paper_responses, run_params, simulate_run,
+    slider_study,
+};
 
 /// A short adaptive run: 40 µs, statistics over the last 20 µs.
 fn short() -> Params {
@@ -92,25 +95,34 @@ fn every_crate_s_error_is_an_hdi_error_with_the_same_words() {
 #[test]
 fn a_study_runs_through_the_facade_and_its_runs_are_the_slider_s() {
     let params = short();
-    let baseline = hdi::study::baseline_of(&params).unwrap();
     let runs = grid(5, Factor::Rms, &[0.5e-9, 1.5e-9], None, 1).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let s = run_study(
-        &runs,
-        dir.path(),
-        Shard::ALL,
-        Some(2),
-        &(),
-        &baseline,
-        |r| simulate_run(&params, r),
-    )
-    .unwrap();
+    let mut responses = paper_responses();
+    // A response of our own: the fraction of the window pad 1 spends jumping.
+    responses.push(RunResponse::new("jumping_fraction", |r| {
+        r.summary.pads[0].regime_fractions[regime_index(Regime::Jumping)]
+    }));
+    let mut sink = MemorySink::default();
+    let s = slider_study(&params, &runs, &responses)
+        .unwrap()
+        .threads(2)
+        .unwrap()
+        .run(&mut sink, |spec| simulate_run(&params, spec, &responses))
+        .unwrap();
     assert_eq!((s.ok, s.failed), (2, 0));
-    for (spec, record) in runs.iter().zip(&s.records) {
+    for (spec, record) in runs.iter().zip(&sink.records) {
         let direct = hdi::run(&run_params(&params, spec)).unwrap();
-        let outcome = record.result.as_ref().unwrap();
-        assert_eq!(outcome.z1max.to_bits(), direct.summary.z1max.to_bits());
+        assert_eq!(
+            record.output("z1max").unwrap().to_bits(),
+            direct.summary.z1max.to_bits()
+        );
+        assert_eq!(
+            record.output("jumping_fraction").unwrap().to_bits(),
+            direct.summary.pads[0].regime_fractions[3].to_bits()
+        );
         assert_eq!(record.seed, spec.seed);
+        assert_eq!(
+            record.fingerprint,
+            hdi::study::fingerprint(&run_params(&params, spec))
+        );
     }
-    let _: &Baseline = &baseline;
 }
