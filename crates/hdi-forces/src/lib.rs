@@ -80,3 +80,8 @@ pub use meniscus::{Meniscus, RuptureCriterion};
 pub use pad::{PadForce, PadLaw, PadState};
 pub use regime::{Regime, Transition, regime};
 pub use tilt::Tilt;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

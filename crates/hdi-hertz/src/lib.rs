@@ -64,3 +64,8 @@ pub use error::HertzError;
 pub use hertz::{Hertz, HertzContact};
 pub use material::{Material, reduced_modulus};
 pub use printed::PrintedHertz;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

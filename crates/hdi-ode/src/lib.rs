@@ -100,3 +100,8 @@ pub use options::{AdaptiveOptions, ErrorNorm, GillForm, Locator, StepControl, St
 pub use stats::Stats;
 pub use stepper::{StepOutcome, Stepper};
 pub use system::System;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -92,3 +92,8 @@ pub use summary::{
 
 /// The regimes of a pad and the transitions between them, from [`hdi_forces`].
 pub use hdi_forces::{Regime, Transition};
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -112,3 +112,8 @@ pub use seed::{run_seed, splitmix64};
 pub use shard::Shard;
 pub use slider::{baseline_of, factor_value, run_params, set_factor, simulate_run};
 pub use table::TableOne;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -89,3 +89,8 @@ pub use patir::{MAX_KERNEL, PatirFilter, PatirKernel};
 pub use provenance::Provenance;
 pub use sinusoid::Sinusoid;
 pub use surface::Surface;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -123,3 +123,8 @@ pub fn baseline() -> Params {
 pub fn run(params: &Params) -> Result<Run, Error> {
     Ok(hdi_slider::simulate(params)?)
 }
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
