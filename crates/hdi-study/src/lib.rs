@@ -128,3 +128,8 @@ pub use slider::{
     set_factor, simulate_run, slider_study,
 };
 pub use table::TableOne;
+
+/// The examples of the crate's README.md, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
