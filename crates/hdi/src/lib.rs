@@ -39,12 +39,13 @@
 //! ```
 //!
 //! ## Features
-//! - `serde`: Serialize/Deserialize on the parameters, summaries, designs and records.
 //! - `config`: config files ([`config`]: TOML over the baseline, errors that name the
-//!   key and its line) and study configs (`Design::from_toml_str`); implies `serde`.
+//!   key and its line) and study configs (`Design::from_toml_str`).
 //! - `plot`: the SVG plots of a study (`hdi::study::plot_coefficients`, …).
 //!
-//! None is on by default: the default build carries no file format, no plotting.
+//! None is on by default: the default build carries no config format and no plotting.
+//! The parameters, summaries, designs and records are always serde types: a study's
+//! identity is its runs' parameters serialised.
 //!
 //! ## Conventions
 //! SI units on plain `f64` everywhere (m, s, kg, N, Pa, J/m², rad); conversions to nm,
