@@ -10,9 +10,10 @@ use clap::{Args, Subcommand};
 use hdi::config::{self, ConfigError, Origin};
 use hdi::slider::Params;
 use hdi::study::{
-    Design, Filter, Manifest, OneFactorPlot, Response, RunRecord, RunSpec, Shard, StudyDir,
-    StudyError, StudySummary, TableOne, factor_key, paper_responses, plot_coefficients,
-    plot_one_factor, simulate_run, slider_study,
+    Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
+    RunRecord, RunSpec, Shard, StudyDir, StudyError, StudySummary, TableOne, factor_key,
+    paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
+    simulate_run, slider_study,
 };
 
 use crate::cli::{Preset, with_preset};
@@ -23,8 +24,21 @@ use crate::error::CliError;
 const DESIGN_TABLE: &str = "design";
 
 /// The files a study folder gets besides `study.json` and `runs.csv`, written together
-/// once every run is there (or removed together when no regression can be fitted).
-const REGRESSION_FILES: [&str; 3] = ["regression.json", "regression.md", "coefficients.svg"];
+/// once every run is there (or removed together when they cannot be made): Table I and
+/// its figure, and for a design that varies several factors over enough runs, where
+/// the power law holds (`analysis.*`) and its partial residuals.
+const REGRESSION_FILES: [&str; 6] = [
+    "regression.json",
+    "regression.md",
+    "coefficients.svg",
+    "analysis.json",
+    "analysis.md",
+    "residuals.svg",
+];
+
+/// The fewest runs for which `analysis.*` is written: a second-order surface in the
+/// eight factors' logarithms has 45 terms, and needs more runs than that.
+const ANALYSIS_MIN_RUNS: usize = 64;
 
 /// Arguments of `hdi study`.
 #[derive(Debug, Clone, Args)]
@@ -357,7 +371,14 @@ pub fn study(
     let (_, all) =
         hdi::study::read_runs(&out.join(hdi::study::RUNS_CSV)).map_err(CliError::Study)?;
     let written = if all.len() == config.runs.len() {
-        outputs(&all, config.runs.len(), Some(&config.design), stem, out)?
+        outputs(
+            &all,
+            config.runs.len(),
+            Some(&config.design),
+            &config.params,
+            stem,
+            out,
+        )?
     } else {
         Vec::new()
     };
@@ -382,10 +403,20 @@ fn merge(
     let design = config
         .map(|c| c.design.clone())
         .or_else(|| merged.manifest.design.clone());
+    let base: Params = match config {
+        Some(c) => c.params.clone(),
+        None => serde_json::from_value(merged.manifest.base.clone()).map_err(|e| {
+            CliError::Study(StudyError::Manifest {
+                path: m.out.join(hdi::study::STUDY_JSON),
+                message: format!("its base is not a slider study's parameters: {e}"),
+            })
+        })?,
+    };
     let written = outputs(
         &merged.records,
         merged.design_runs(),
         design.as_ref(),
+        &base,
         &stem(m.config.as_deref()),
         &m.out,
     )?;
@@ -402,6 +433,7 @@ fn outputs(
     records: &[RunRecord],
     design_runs: usize,
     design: Option<&Design>,
+    base: &Params,
     stem: &str,
     out: &Path,
 ) -> Result<Vec<PathBuf>, CliError> {
@@ -416,7 +448,10 @@ fn outputs(
     let mut names: Vec<String> = Vec::new();
     // A one-factor design holds six factors constant: the regression drops them and
     // says so; a design with fewer usable runs than unknowns has no regression.
-    match TableOne::fit(records, &Filter::default()) {
+    let seed = design.map_or(0, Design::seed);
+    match TableOne::fit(records, &Filter::default())
+        .and_then(|t| t.with_bootstrap(records, BOOTSTRAP_RESAMPLES, seed))
+    {
         Ok(mut table) => {
             table.design_runs = design_runs;
             table
@@ -426,7 +461,30 @@ fn outputs(
                 .write_markdown(&stage("regression.md"))
                 .map_err(CliError::Study)?;
             plot_coefficients(&stage("coefficients.svg"), &table).map_err(CliError::Study)?;
-            names.extend(REGRESSION_FILES.map(str::to_owned));
+            names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
+            let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
+            if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
+                let analysis = Analysis::of(records, base, &Filter::default());
+                std::fs::write(stage("analysis.json"), analysis.to_json())
+                    .and_then(|()| std::fs::write(stage("analysis.md"), analysis.to_markdown()))
+                    .map_err(|source| CliError::Write {
+                        path: out.join("analysis.md"),
+                        source,
+                    })?;
+                let z = Response::Z1max.name();
+                let samples = hdi::study::samples(records, z, &Filter::default());
+                let fit = &table.z1max;
+                plot_partial_residuals(
+                    &stage("residuals.svg"),
+                    &format!(
+                        "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
+                        fit.n
+                    ),
+                    &partial_residuals(fit, &samples),
+                )
+                .map_err(CliError::Study)?;
+                names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
+            }
         }
         Err(e) => eprintln!("note: no regression: {e}"),
     }

@@ -206,6 +206,7 @@ impl Design {
 
     /// Checks that every level, range and fixed value is finite and positive, naming
     /// the key and the value as given.
+    #[cfg(feature = "config")]
     fn check_values(&self) -> Result<(), StudyError> {
         let all = |key: &str, v: &[f64]| v.iter().try_for_each(|&x| check_positive(key, x));
         let fixed = |m: &BTreeMap<Factor, f64>| {

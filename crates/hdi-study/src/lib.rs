@@ -87,6 +87,7 @@
 //!   selecting values of input variables", Technometrics 21 (1979) (Latin
 //!   hypercube).
 
+mod analysis;
 mod atomic;
 mod design;
 mod error;
@@ -98,6 +99,7 @@ mod merge;
 mod plot;
 mod record;
 mod regression;
+mod report;
 mod response;
 mod seed;
 mod shard;
@@ -105,6 +107,10 @@ mod sink;
 mod slider;
 mod table;
 
+pub use analysis::{
+    Bootstrap, Interval, PartialResiduals, Point, PointStatistic, Surface, Term, bootstrap,
+    fit_points, partial_residuals, points, quantile, samples, surface,
+};
 pub use design::{Design, MAX_RUNS, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
 pub use execute::{MAX_THREADS_PER_CORE, Study, StudyObserver, StudySummary, max_threads};
@@ -114,20 +120,21 @@ pub use manifest::{
 };
 pub use merge::{Merged, index_ranges, merge};
 #[cfg(feature = "plot")]
-pub use plot::{OneFactorPlot, plot_coefficients, plot_one_factor};
+pub use plot::{OneFactorPlot, plot_coefficients, plot_one_factor, plot_partial_residuals};
 pub use record::{Fingerprint, Outputs, RUNS_CSV, RunRecord, header, read_runs, write_runs};
 pub use regression::{
     Coefficient, Dropped, Exclusions, Filter, Regression, fit_power_law, regress,
 };
+pub use report::{Analysis, PerPoint, RegimeFit};
 pub use response::Response;
 pub use seed::{run_seed, splitmix64};
 pub use shard::Shard;
 pub use sink::{FolderLock, LOCK_FILE, MemorySink, Sink, StudyDir};
 pub use slider::{
-    RunResponse, baseline_of, factor_key, factor_value, fingerprint, paper_responses, run_params,
-    set_factor, simulate_run, slider_study,
+    RunResponse, baseline_of, factor_key, factor_value, fingerprint, paper_responses,
+    passing_ratio, record_params, run_params, set_factor, simulate_run, slider_study,
 };
-pub use table::TableOne;
+pub use table::{BOOTSTRAP_RESAMPLES, TableBootstrap, TableOne};
 
 /// The examples of the crate's README.md, run as doctests.
 #[doc = include_str!("../README.md")]

@@ -159,6 +159,35 @@ fn draw_coefficients(
             .map_err(e)?
             .label(label)
             .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled()));
+        if !paper && let Some(bt) = &table.bootstrap {
+            // The bootstrap interval of |a_i| over max |a_j| of the fit: a whisker.
+            let b = match response {
+                Response::Z1max => &bt.z1max,
+                Response::ContactPressure => &bt.contact_pressure,
+            };
+            let a_max = fit
+                .coefficients
+                .iter()
+                .fold(0.0_f64, |m, c| m.max(c.value.abs()));
+            let whiskers = b.coefficients.iter().filter(|_| a_max > 0.0).map(|(f, i)| {
+                let (lo, hi) = (i.lo / a_max, i.hi / a_max);
+                let (a, z) = if lo <= 0.0 && hi >= 0.0 {
+                    (0.0, lo.abs().max(hi.abs()))
+                } else {
+                    (lo.abs().min(hi.abs()), lo.abs().max(hi.abs()))
+                };
+                let x = f.index() as f64 - 0.4 + slot as f64 * bar_w + bar_w * 0.46;
+                PathElement::new(vec![(x, a), (x, z.min(1.3))], BLACK.stroke_width(2))
+            });
+            let series = chart.draw_series(whiskers).map_err(e)?;
+            if slot == 0 {
+                series
+                    .label("95 % bootstrap interval, ours")
+                    .legend(|(x, y)| {
+                        PathElement::new([(x + 7, y - 7), (x + 7, y + 7)], BLACK.stroke_width(2))
+                    });
+            }
+        }
     }
     chart
         .configure_series_labels()
@@ -442,4 +471,126 @@ fn trim(x: f64) -> String {
     } else {
         s
     }
+}
+
+/// Writes `residuals.svg`: for each fitted factor of a power-law fit, its partial
+/// residuals (e + a_j ln x_j against ln x_j, one dot a run), the fitted line of slope
+/// a_j, and the median of each tenth of the x range, in eight panels (two rows of four).
+/// A band that bends away from its line is where the factor's effect is no power law.
+///
+/// # Errors
+///
+/// [`StudyError::Plot`] when drawing fails, [`StudyError::Io`] on writing.
+pub fn plot_partial_residuals(
+    path: &Path,
+    title: &str,
+    residuals: &[crate::PartialResiduals],
+) -> Result<(), StudyError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1200, 640)).into_drawing_area();
+        draw_partial_residuals(&root, title, residuals).map_err(|message| StudyError::Plot {
+            path: path.to_path_buf(),
+            message,
+        })?;
+    }
+    write_atomic(path, svg.as_bytes())
+}
+
+fn draw_partial_residuals(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    title: &str,
+    residuals: &[crate::PartialResiduals],
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<_>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let root = root.titled(title, (FONT, 20)).map_err(e)?;
+    let panels = root.split_evenly((2, 4));
+    for (panel, pr) in panels.iter().zip(residuals) {
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &(x, y) in &pr.points {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if !(x0.is_finite() && y0.is_finite()) || x1 <= x0 {
+            continue;
+        }
+        let pad = 0.05 * (y1 - y0).max(1e-9);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!(
+                    "{} ({}): a = {:.2}",
+                    pr.factor.symbol(),
+                    pr.factor.name(),
+                    pr.exponent
+                ),
+                (FONT, 15),
+            )
+            .margin(6)
+            .x_label_area_size(32)
+            .y_label_area_size(42)
+            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("ln {} (SI)", pr.factor.symbol()))
+            .y_desc("partial residual")
+            .light_line_style(RGBColor(238, 238, 238))
+            .label_style((FONT, 11))
+            .axis_desc_style((FONT, 12))
+            .x_labels(4)
+            .y_labels(5)
+            .draw()
+            .map_err(e)?;
+        chart
+            .draw_series(
+                pr.points
+                    .iter()
+                    .map(|&(x, y)| Circle::new((x, y), 1, PALETTE[0].mix(0.45).filled())),
+            )
+            .map_err(e)?;
+        // The fitted line through the points' centroid.
+        let n = pr.points.len() as f64;
+        let (mx, my) = pr
+            .points
+            .iter()
+            .fold((0.0, 0.0), |(a, b), &(x, y)| (a + x / n, b + y / n));
+        let line = |x: f64| my + pr.exponent * (x - mx);
+        chart
+            .draw_series(LineSeries::new(
+                [(x0, line(x0)), (x1, line(x1))],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(e)?;
+        // Medians of tenths of the x range: the shape of the band.
+        let mut bins: Vec<Vec<f64>> = vec![Vec::new(); 10];
+        for &(x, y) in &pr.points {
+            let k = (((x - x0) / (x1 - x0)) * 10.0).floor().clamp(0.0, 9.0) as usize;
+            bins[k].push(y);
+        }
+        let medians: Vec<(f64, f64)> = bins
+            .iter_mut()
+            .enumerate()
+            .filter(|(_, b)| b.len() >= 3)
+            .map(|(k, b)| {
+                b.sort_by(f64::total_cmp);
+                (
+                    x0 + (k as f64 + 0.5) * (x1 - x0) / 10.0,
+                    crate::quantile(b, 0.5),
+                )
+            })
+            .collect();
+        chart
+            .draw_series(LineSeries::new(medians, PALETTE[1].stroke_width(2)))
+            .map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
 }

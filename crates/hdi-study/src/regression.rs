@@ -198,10 +198,6 @@ pub fn fit_power_law(
             needed: p.max(1) + 2,
         });
     }
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let y_mean = mean(&ln_y);
-    let yc = DVector::from_iterator(n, ln_y.iter().map(|v| v - y_mean));
-    let tss = yc.norm_squared();
     if is_constant(&ln_y) {
         return Err(StudyError::config(
             format!("sample.{response}"),
@@ -209,70 +205,21 @@ pub fn fit_power_law(
             "a response that varies over the runs",
         ));
     }
-    // Centre and scale each column to unit norm: the intercept separates, and
-    // the rank test compares like with like.
-    let mut x_mean = Vec::with_capacity(p);
-    let mut scale = Vec::with_capacity(p);
-    let mut xs = DMatrix::<f64>::zeros(n, p);
-    for (j, (_, col)) in varying.iter().enumerate() {
-        let m = mean(col);
-        let s = col.iter().map(|v| (v - m) * (v - m)).sum::<f64>().sqrt();
-        for (i, v) in col.iter().enumerate() {
-            xs[(i, j)] = (v - m) / s;
-        }
-        x_mean.push(m);
-        scale.push(s);
-    }
-    let svd = xs.clone().svd(true, true);
-    let (Some(u), Some(v_t)) = (&svd.u, &svd.v_t) else {
-        unreachable!("svd(true, true) computes U and Vᵀ");
-    };
-    let sv = &svd.singular_values;
-    let s_max = sv.max();
-    // Rank tolerance: columns of unit norm have singular values ≤ √p; a
-    // relative 1e-9 is far above round-off (≈1e-15·√n) and far below any
-    // collinearity a design leaves by chance.
-    let rank = sv.iter().filter(|&&s| s > 1e-9 * s_max).count();
-    if rank < p {
-        return Err(StudyError::RankDeficient {
-            response: response.to_string(),
-            rank,
-            columns: p,
-            factors: varying
-                .iter()
-                .map(|(f, _)| f.name())
-                .collect::<Vec<_>>()
-                .join(", "),
-        });
-    }
-    // b = V Σ⁻¹ Uᵀ y_c; Cov(b) = σ̂² V Σ⁻² Vᵀ.
-    let uty = u.transpose() * &yc;
-    let mut b = DVector::zeros(p);
-    let mut w = DMatrix::zeros(p, p); // V Σ⁻¹
-    for k in 0..p {
-        for j in 0..p {
-            w[(j, k)] = v_t[(k, j)] / sv[k];
-        }
-    }
-    for j in 0..p {
-        b[j] = (0..p).map(|k| w[(j, k)] * uty[k]).sum();
-    }
-    let resid = &yc - &xs * &b;
-    let rss = resid.norm_squared();
-    let dof = n - p - 1;
-    let sigma2 = rss / dof as f64;
-    let cov_b = &w * w.transpose() * sigma2;
-    let a: Vec<f64> = (0..p).map(|j| b[j] / scale[j]).collect();
-    let cov_a = |j: usize, k: usize| cov_b[(j, k)] / (scale[j] * scale[k]);
-    let intercept = y_mean - (0..p).map(|j| a[j] * x_mean[j]).sum::<f64>();
-    // Var(a_0) = σ̂²/n + x̄ᵀ Cov(a) x̄ (the centred intercept ȳ is uncorrelated
-    // with the slopes).
-    let mut var0 = sigma2 / n as f64;
-    for j in 0..p {
-        for k in 0..p {
-            var0 += x_mean[j] * cov_a(j, k) * x_mean[k];
-        }
-    }
+    let columns: Vec<Vec<f64>> = varying.iter().map(|(_, c)| c.clone()).collect();
+    let fit = ols(&columns, &ln_y).map_err(|rank| StudyError::RankDeficient {
+        response: response.to_string(),
+        rank,
+        columns: p,
+        factors: varying
+            .iter()
+            .map(|(f, _)| f.name())
+            .collect::<Vec<_>>()
+            .join(", "),
+    })?;
+    let (a, dof, rss, tss, sigma2) = (&fit.coef, fit.dof, fit.rss, fit.tss, fit.sigma2);
+    let cov_a = |j: usize, k: usize| fit.cov[(j, k)];
+    let intercept = fit.intercept;
+    let var0 = fit.intercept_var;
     let a_max = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let coefficients = varying
         .iter()
@@ -296,6 +243,109 @@ pub fn fit_power_law(
         r: (1.0 - rss / tss).clamp(0.0, 1.0).sqrt(),
         residual_std: sigma2.sqrt(),
         excluded: Exclusions::default(),
+    })
+}
+
+/// An ordinary least-squares fit of `y = c + Σ b_j x_j` with an intercept.
+pub(crate) struct Ols {
+    /// The slopes b_j, one per column.
+    pub coef: Vec<f64>,
+    /// Their covariance σ̂² (XᵀX)⁻¹ (centred X).
+    pub cov: DMatrix<f64>,
+    /// The intercept c.
+    pub intercept: f64,
+    /// Its variance σ̂²/n + x̄ᵀ Cov(b) x̄.
+    pub intercept_var: f64,
+    /// Residual sum of squares.
+    pub rss: f64,
+    /// Total sum of squares about the mean of y.
+    pub tss: f64,
+    /// Residual degrees of freedom, n − p − 1.
+    pub dof: usize,
+    /// σ̂² = RSS/dof.
+    pub sigma2: f64,
+}
+
+impl Ols {
+    /// Multiple correlation coefficient R = √(1 − RSS/TSS).
+    pub fn r(&self) -> f64 {
+        (1.0 - self.rss / self.tss).clamp(0.0, 1.0).sqrt()
+    }
+}
+
+/// Least squares of `y` on `columns` (each as long as `y`, at least one, and
+/// `y.len() ≥ columns.len() + 2`), by the SVD of the centred, column-scaled design
+/// matrix: the intercept separates, and the rank test compares like with like. `Err`
+/// gives the numerical rank when it is below the number of columns.
+pub(crate) fn ols(columns: &[Vec<f64>], y: &[f64]) -> Result<Ols, usize> {
+    let n = y.len();
+    let p = columns.len();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let y_mean = mean(y);
+    let yc = DVector::from_iterator(n, y.iter().map(|v| v - y_mean));
+    let tss = yc.norm_squared();
+    let mut x_mean = Vec::with_capacity(p);
+    let mut scale = Vec::with_capacity(p);
+    let mut xs = DMatrix::<f64>::zeros(n, p);
+    for (j, col) in columns.iter().enumerate() {
+        let m = mean(col);
+        let s = col.iter().map(|v| (v - m) * (v - m)).sum::<f64>().sqrt();
+        for (i, v) in col.iter().enumerate() {
+            xs[(i, j)] = if s > 0.0 { (v - m) / s } else { 0.0 };
+        }
+        x_mean.push(m);
+        scale.push(if s > 0.0 { s } else { 1.0 });
+    }
+    let svd = xs.clone().svd(true, true);
+    let (Some(u), Some(v_t)) = (&svd.u, &svd.v_t) else {
+        return Err(0);
+    };
+    let sv = &svd.singular_values;
+    let s_max = sv.max();
+    // Rank tolerance: columns of unit norm have singular values ≤ √p; a
+    // relative 1e-9 is far above round-off (≈1e-15·√n) and far below any
+    // collinearity a design leaves by chance.
+    let rank = sv.iter().filter(|&&s| s > 1e-9 * s_max).count();
+    if rank < p || p == 0 {
+        return Err(rank);
+    }
+    // b = V Σ⁻¹ Uᵀ y_c; Cov(b) = σ̂² V Σ⁻² Vᵀ.
+    let uty = u.transpose() * &yc;
+    let mut b = DVector::zeros(p);
+    let mut w = DMatrix::zeros(p, p); // V Σ⁻¹
+    for k in 0..p {
+        for j in 0..p {
+            w[(j, k)] = v_t[(k, j)] / sv[k];
+        }
+    }
+    for j in 0..p {
+        b[j] = (0..p).map(|k| w[(j, k)] * uty[k]).sum();
+    }
+    let resid = &yc - &xs * &b;
+    let rss = resid.norm_squared();
+    let dof = n.saturating_sub(p + 1).max(1);
+    let sigma2 = rss / dof as f64;
+    let cov_b = &w * w.transpose() * sigma2;
+    let coef: Vec<f64> = (0..p).map(|j| b[j] / scale[j]).collect();
+    let cov = DMatrix::from_fn(p, p, |j, k| cov_b[(j, k)] / (scale[j] * scale[k]));
+    let intercept = y_mean - (0..p).map(|j| coef[j] * x_mean[j]).sum::<f64>();
+    // Var(c) = σ̂²/n + x̄ᵀ Cov(b) x̄ (the centred intercept ȳ is uncorrelated with the
+    // slopes).
+    let mut intercept_var = sigma2 / n as f64;
+    for j in 0..p {
+        for k in 0..p {
+            intercept_var += x_mean[j] * cov[(j, k)] * x_mean[k];
+        }
+    }
+    Ok(Ols {
+        coef,
+        cov,
+        intercept,
+        intercept_var,
+        rss,
+        tss,
+        dof,
+        sigma2,
     })
 }
 

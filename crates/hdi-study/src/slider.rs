@@ -184,6 +184,35 @@ pub fn slider_study<'a>(
         .identity(base, |spec| fingerprint(&run_params(params, spec))))
 }
 
+/// The parameters of a recorded run: `params` with the run's eight factor values
+/// (SI, in the order of [`Factor::ALL`]) and its seed.
+#[must_use]
+pub fn record_params(params: &Params, values: &[f64; 8], seed: u64) -> Params {
+    let mut p = params.clone();
+    for f in Factor::ALL {
+        set_factor(&mut p, f, values[f.index()]);
+    }
+    p.surface.seed = seed;
+    p
+}
+
+/// How fast the disk's features pass under a pad against how fast the slider can
+/// follow them: (V/λ) / f_low, with V/λ the rate at which features one correlation
+/// length λ = λ* Δx apart pass \[Hz\] and f_low the lowest mode of the slider on its
+/// contacts \[Hz\] ([`hdi_slider::Linearised`]). Well below 1 the pads follow the disk
+/// and are launched off its crests; well above, the slider filters the undulation
+/// (`docs/reproduction.md`). `None` when the statics refuse the parameters.
+#[must_use]
+pub fn passing_ratio(params: &Params) -> Option<f64> {
+    let modes = hdi_slider::Linearised::new(params).ok()?.modes(params);
+    let f_low = modes
+        .iter()
+        .map(|m| m.frequency)
+        .fold(f64::INFINITY, f64::min);
+    let lambda = params.surface.lambda_star * params.surface.dx;
+    (f_low.is_finite() && f_low > 0.0).then(|| params.disk.velocity / lambda / f_low)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -220,6 +249,19 @@ mod tests {
                 "{f}"
             );
         }
+    }
+
+    #[test]
+    fn the_baseline_filters_the_disk_and_the_calibration_follows_it() {
+        // docs/reproduction.md: V/λ = 500 kHz at the baseline against a 69 kHz pitch
+        // mode (ratio ≈ 7); the 0.1 mg calibration's modes are 4× faster.
+        let r = passing_ratio(&Params::paper_baseline()).unwrap();
+        assert!((r - 500e3 / 68.937e3).abs() < 1e-3 * r, "{r}");
+        let c = passing_ratio(&Params::paper_calibrated()).unwrap();
+        assert!(c < r / 3.0, "{c}");
+        let p = Params::paper_baseline();
+        let back = record_params(&p, &Factor::ALL.map(|f| factor_value(&p, f)), 1);
+        assert_eq!(back, p);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Table I: both regressions, and their `regression.json` and `regression.md`.
 
+use crate::analysis::{Bootstrap, bootstrap, samples};
 use crate::atomic::write_atomic;
 use crate::{Factor, Filter, Regression, Response, RunRecord, StudyError, regress};
 use std::fmt::Write as _;
@@ -19,7 +20,24 @@ pub struct TableOne {
     pub z1max: Regression,
     /// y2: the maximum contact pressure of pad 1.
     pub contact_pressure: Regression,
+    /// Bootstrap intervals of both fits, when asked for ([`TableOne::with_bootstrap`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bootstrap: Option<TableBootstrap>,
 }
+
+/// The bootstrap of both responses of Table I, resampling the same runs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TableBootstrap {
+    /// Intervals of the z1max fit.
+    pub z1max: Bootstrap,
+    /// Intervals of the contact-pressure fit.
+    pub contact_pressure: Bootstrap,
+}
+
+/// Resamples of the bootstrap that `hdi study` reports: 1000 (the percentile
+/// intervals' ends then move by some 0.1 of a standard error between seeds; Efron &
+/// Tibshirani 1993, §13.3 ask for 1000 or more for 95 % intervals).
+pub const BOOTSTRAP_RESAMPLES: usize = 1000;
 
 impl TableOne {
     /// Fits both responses over `records` (model.md §11).
@@ -34,7 +52,36 @@ impl TableOne {
             design_runs: records.len(),
             z1max: regress(records, Response::Z1max.name(), filter)?,
             contact_pressure: regress(records, Response::ContactPressure.name(), filter)?,
+            bootstrap: None,
         })
+    }
+
+    /// The same table with 95 % bootstrap intervals of every coefficient and of R for
+    /// both responses: `resamples` refits on the fitted runs drawn with replacement
+    /// (the same draws for both responses), seeded with `seed`.
+    ///
+    /// # Errors
+    /// As [`bootstrap`].
+    pub fn with_bootstrap(
+        mut self,
+        records: &[RunRecord],
+        resamples: usize,
+        seed: u64,
+    ) -> Result<TableOne, StudyError> {
+        let run = |r: Response| {
+            bootstrap(
+                &samples(records, r.name(), &self.filter),
+                r.name(),
+                resamples,
+                0.95,
+                seed,
+            )
+        };
+        self.bootstrap = Some(TableBootstrap {
+            z1max: run(Response::Z1max)?,
+            contact_pressure: run(Response::ContactPressure)?,
+        });
+        Ok(self)
     }
 
     /// The fit of `response`.
@@ -90,6 +137,13 @@ impl TableOne {
              (x_i in SI; ours ± one standard error). \"sign\" is ✓ when our sign is the paper's; \
              (n.s.) marks an exponent within two standard errors of zero.\n"
         );
+        if let Some(bt) = &self.bootstrap {
+            let _ = writeln!(
+                s,
+                "Brackets: the 95 % bootstrap interval ({} resamples of the fitted runs, seed {}).\n",
+                bt.z1max.resamples, bt.z1max.seed
+            );
+        }
         s.push_str(
             "| i | factor | k = 1: z1max, ours | paper | sign \
              | k = 2: contact pressure, ours | paper | sign |\n",
@@ -117,7 +171,18 @@ impl TableOne {
                             sign.push_str(" (n.s.)");
                         }
                         let (v, e) = (sig3(c.value), sig3(c.std_error));
-                        let _ = write!(s, "| {v} ± {e} | {paper_s} | {sign} ");
+                        let ci = self
+                            .bootstrap
+                            .as_ref()
+                            .map(|b| match r {
+                                Response::Z1max => &b.z1max,
+                                Response::ContactPressure => &b.contact_pressure,
+                            })
+                            .and_then(|b| b.coefficients.iter().find(|(g, _)| *g == f))
+                            .map_or_else(String::new, |(_, i)| {
+                                format!(" [{}, {}]", sig3(i.lo), sig3(i.hi))
+                            });
+                        let _ = write!(s, "| {v} ± {e}{ci} | {paper_s} | {sign} ");
                     }
                     None => {
                         let _ = write!(s, "| (constant, not fitted) | {paper_s} | – ");
@@ -133,6 +198,13 @@ impl TableOne {
             "| multiple correlation R, ours | {:.3} | {:.3} |",
             a.r, b.r
         );
+        if let Some(bt) = &self.bootstrap {
+            let _ = writeln!(
+                s,
+                "| R, 95 % bootstrap interval | [{:.3}, {:.3}] | [{:.3}, {:.3}] |",
+                bt.z1max.r.lo, bt.z1max.r.hi, bt.contact_pressure.r.lo, bt.contact_pressure.r.hi
+            );
+        }
         let _ = writeln!(
             s,
             "| multiple correlation R, paper | {:.2} | {:.2} |",
