@@ -192,6 +192,10 @@ pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
         }
     }
     let runs = design.runs().map_err(CliError::Study)?;
+    let mut params = params;
+    if design.shared_surface() {
+        hdi::study::share_surface(&mut params, &runs);
+    }
     Ok(StudyConfig {
         design,
         runs,

@@ -57,6 +57,7 @@ impl RunSpec {
 /// by_levels = [0.25, 0.5, 1, 1.5, 2]
 /// replicates = 3              # optional, default 1: seeds per point
 /// fixed = { surface_energy = 10 }   # optional, every run
+/// shared_surface = false      # optional: true = one disk (per replicate) for every run
 /// ```
 ///
 /// ```toml
@@ -99,6 +100,12 @@ pub enum Design {
         /// Factors set away from the baseline in every run, SI.
         #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
+        /// One disk for every run (one per replicate): the same noise field (one seed)
+        /// on one grid sized for the largest run, each run filtering it with its own λ*
+        /// and σ (common random numbers: runs then differ by their factors only).
+        /// Default false: each run its own seed.
+        #[serde(default)]
+        shared_surface: bool,
     },
     /// Every combination of the given factors' levels.
     Factorial {
@@ -112,6 +119,12 @@ pub enum Design {
         /// Factors set away from the baseline in every run, SI.
         #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
+        /// One disk for every run (one per replicate): the same noise field (one seed)
+        /// on one grid sized for the largest run, each run filtering it with its own λ*
+        /// and σ (common random numbers: runs then differ by their factors only).
+        /// Default false: each run its own seed.
+        #[serde(default)]
+        shared_surface: bool,
     },
     /// A Latin hypercube in the logarithms of the factors' ranges.
     Lhs {
@@ -131,6 +144,12 @@ pub enum Design {
         /// Factors set away from the baseline in every run, SI.
         #[serde(default)]
         fixed: BTreeMap<Factor, f64>,
+        /// One disk for every run (one per replicate): the same noise field (one seed)
+        /// on one grid sized for the largest run, each run filtering it with its own λ*
+        /// and σ (common random numbers: runs then differ by their factors only).
+        /// Default false: each run its own seed.
+        #[serde(default)]
+        shared_surface: bool,
     },
 }
 
@@ -262,6 +281,7 @@ impl Design {
                 by_levels,
                 replicates,
                 fixed,
+                shared_surface,
             } => Design::Grid {
                 seed,
                 factor,
@@ -273,17 +293,20 @@ impl Design {
                 },
                 replicates,
                 fixed: fixed_si(fixed),
+                shared_surface,
             },
             Design::Factorial {
                 seed,
                 levels,
                 replicates,
                 fixed,
+                shared_surface,
             } => Design::Factorial {
                 seed,
                 levels: levels.into_iter().map(|(f, l)| (f, conv(f, l))).collect(),
                 replicates,
                 fixed: fixed_si(fixed),
+                shared_surface,
             },
             Design::Lhs {
                 seed,
@@ -292,6 +315,7 @@ impl Design {
                 ranges,
                 sample_seed,
                 fixed,
+                shared_surface,
             } => Design::Lhs {
                 seed,
                 runs,
@@ -302,7 +326,21 @@ impl Design {
                     .collect(),
                 sample_seed,
                 fixed: fixed_si(fixed),
+                shared_surface,
             },
+        }
+    }
+
+    /// Whether the runs share their disk ([`Design::Grid`]'s `shared_surface`): then
+    /// replicate k of every point has the seed [`run_seed`]`(seed, k)` (every run
+    /// `run_seed(seed, 0)` without replicates), and the study sizes one grid for the
+    /// largest run ([`share_surface`](crate::share_surface)).
+    #[must_use]
+    pub fn shared_surface(&self) -> bool {
+        match self {
+            Design::Grid { shared_surface, .. }
+            | Design::Factorial { shared_surface, .. }
+            | Design::Lhs { shared_surface, .. } => *shared_surface,
         }
     }
 
@@ -349,6 +387,7 @@ impl Design {
                 by_levels,
                 replicates,
                 fixed: _,
+                shared_surface: _,
             } => {
                 let levels = si(*factor, "design.levels", levels)?;
                 let by = match by {
@@ -375,6 +414,7 @@ impl Design {
                 levels,
                 replicates,
                 fixed: _,
+                shared_surface: _,
             } => {
                 let levels = levels
                     .iter()
@@ -389,6 +429,7 @@ impl Design {
                 ranges,
                 sample_seed,
                 fixed: _,
+                shared_surface: _,
             } => {
                 for f in ranges.keys() {
                     if !factors.contains(f) {
@@ -433,8 +474,17 @@ impl Design {
                 }
             }
         }
+        let shared = self.shared_surface();
+        let replicates = match self {
+            Design::Grid { replicates, .. } | Design::Factorial { replicates, .. } => *replicates,
+            Design::Lhs { .. } => 1,
+        };
         for run in &mut runs {
             run.values.extend_from_slice(&fixed);
+            if shared {
+                // Replicate k of every point shares disk k (replicates are innermost).
+                run.seed = run_seed(self.seed(), run.index % replicates);
+            }
         }
         Ok(runs)
     }

@@ -132,7 +132,8 @@ pub use shard::Shard;
 pub use sink::{FolderLock, LOCK_FILE, MemorySink, Sink, StudyDir};
 pub use slider::{
     RunResponse, baseline_of, factor_key, factor_value, fingerprint, paper_responses,
-    passing_ratio, record_params, run_params, set_factor, simulate_run, slider_study,
+    passing_ratio, record_params, run_params, set_factor, share_surface, simulate_run,
+    slider_study,
 };
 pub use table::{BOOTSTRAP_RESAMPLES, TableBootstrap, TableOne};
 

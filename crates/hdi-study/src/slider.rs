@@ -184,6 +184,22 @@ pub fn slider_study<'a>(
         .identity(base, |spec| fingerprint(&run_params(params, spec))))
 }
 
+/// Makes `params` size one disk grid for every run of `runs`: `surface.nx` and
+/// `surface.ny` set to the largest of the runs' own grids ([`hdi_slider::grid_size`]),
+/// unless given already. With a design's `shared_surface`, whose runs share their
+/// seeds, every run then filters the same noise field (one noise field and one grid
+/// for the whole design).
+pub fn share_surface(params: &mut Params, runs: &[RunSpec]) {
+    let (mut nx, mut ny) = (0, 0);
+    for spec in runs {
+        let (x, y) = hdi_slider::grid_size(&run_params(params, spec));
+        nx = nx.max(x);
+        ny = ny.max(y);
+    }
+    params.surface.nx.get_or_insert(nx);
+    params.surface.ny.get_or_insert(ny);
+}
+
 /// The parameters of a recorded run: `params` with the run's eight factor values
 /// (SI, in the order of [`Factor::ALL`]) and its seed.
 #[must_use]
@@ -262,6 +278,33 @@ mod tests {
         let p = Params::paper_baseline();
         let back = record_params(&p, &Factor::ALL.map(|f| factor_value(&p, f)), 1);
         assert_eq!(back, p);
+    }
+
+    #[test]
+    fn a_shared_surface_is_one_grid_sized_for_the_largest_run() {
+        let runs = crate::grid(
+            3,
+            Factor::Velocity,
+            &[5.0, 31.0],
+            Some((Factor::LambdaStar, &[4.0, 80.0])),
+            1,
+        )
+        .unwrap();
+        let base = Params::paper_baseline();
+        let own: Vec<(usize, usize)> = runs
+            .iter()
+            .map(|r| hdi_slider::grid_size(&run_params(&base, r)))
+            .collect();
+        let mut p = base.clone();
+        share_surface(&mut p, &runs);
+        // The longest track (31 m/s) and the widest 8λ (λ* = 80: 640 cells).
+        assert_eq!(p.surface.nx, own.iter().map(|g| g.0).max());
+        assert_eq!(p.surface.ny, Some(640));
+        // Every run now has that grid.
+        for r in &runs {
+            let g = hdi_slider::grid_size(&run_params(&p, r));
+            assert_eq!((Some(g.0), Some(g.1)), (p.surface.nx, p.surface.ny));
+        }
     }
 
     #[test]

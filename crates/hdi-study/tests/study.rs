@@ -130,8 +130,22 @@ fn a_config_is_in_display_units_and_the_design_in_si() {
         by_levels: vec![0.5e-9, 1e-9, 2e-9],
         replicates: 2,
         fixed: Default::default(),
+        shared_surface: false,
     };
     assert_eq!(si.runs().unwrap(), d.runs().unwrap());
+}
+
+#[test]
+fn a_shared_surface_gives_replicate_k_of_every_point_one_seed() {
+    let shared = design(&GRID.replace("replicates = 2", "replicates = 2\nshared_surface = true"));
+    let own = design(GRID);
+    assert_eq!(shared.len(), own.len());
+    for (s, o) in shared.iter().zip(&own) {
+        assert_eq!(s.values, o.values);
+        assert_eq!(s.seed, run_seed(11, s.index % 2));
+    }
+    let seeds: std::collections::BTreeSet<u64> = shared.iter().map(|r| r.seed).collect();
+    assert_eq!(seeds.len(), 2);
 }
 
 #[test]
