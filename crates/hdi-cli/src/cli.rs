@@ -87,6 +87,13 @@ A study config is a TOML file with a [design] table in the paper's display units
         after_help = "Examples:\n  hdi study --config studies/fig8.toml --out out/fig8/\n  hdi study --config studies/table1.toml --out shard0/ --shard 0/4\n  hdi study merge --config studies/table1.toml --out out/table1/ shard0/ shard1/ shard2/ shard3/"
     )]
     Study(crate::study::StudyArgs),
+    /// Search the parameters the paper does not print for the Table I closest to the
+    /// paper's (signs, then R, then the coefficients' distance).
+    #[command(
+        long_about = "Search the parameters the paper does not print for the Table I closest to the paper's: a staged Latin hypercube over the [search] table's ranges, each stage zoomed on the best candidate so far, each candidate scored by the Table I study of the config's [design] (the same design and seeds for every candidate, so that they differ by their parameters only): the signs that agree with the paper first, then R, then the distance of the coefficients from the paper's. Every candidate is a study folder under --out/candidates/, so a killed search resumes; search.csv and search.json record the candidates, best.toml is the best as a study config. studies/calibrate.toml is the project's search.",
+        after_help = "Example:\n  hdi calibrate --config studies/calibrate.toml --out out/calibrate"
+    )]
+    Calibrate(crate::calibrate::CalibrateArgs),
 }
 
 /// A named parameter set to start from, before the config file and `--set`.
@@ -226,5 +233,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
         Command::Study(a) => crate::study::run(a),
+        Command::Calibrate(a) => crate::calibrate::run(&a),
     }
 }

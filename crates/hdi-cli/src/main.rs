@@ -18,6 +18,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 mod atomic;
+mod calibrate;
 mod cli;
 mod error;
 mod plot;

@@ -141,6 +141,15 @@ impl StudyConfig {
 /// [`CliError::Config`] for the model tables and for a factor set twice;
 /// [`CliError::Study`] for the design.
 pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
+    load_skipping(path, sets, &[])
+}
+
+/// As [`load`], leaving out the top-level tables `skip` besides `[design]` (a search
+/// config's `[search]`).
+///
+/// # Errors
+/// As [`load`].
+pub fn load_skipping(path: &Path, sets: &[String], skip: &[&str]) -> Result<StudyConfig, CliError> {
     let text = std::fs::read_to_string(path).map_err(|source| {
         CliError::Config(ConfigError::ReadConfig {
             path: path.to_owned(),
@@ -148,7 +157,10 @@ pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
         })
     })?;
     // The model tables first: a file that is not TOML is reported as such.
-    let params = config::load_except(Some(path), sets, &[DESIGN_TABLE])?;
+    let skipped: Vec<&str> = std::iter::once(DESIGN_TABLE)
+        .chain(skip.iter().copied())
+        .collect();
+    let params = config::load_except(Some(path), sets, &skipped)?;
     let design = Design::from_toml_str(&text).map_err(|e| match e {
         StudyError::ConfigParse { line, message } => CliError::Config(ConfigError::BadValue {
             key: DESIGN_TABLE.to_owned(),

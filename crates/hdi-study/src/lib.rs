@@ -89,6 +89,7 @@
 
 mod analysis;
 mod atomic;
+mod calibrate;
 mod design;
 mod error;
 mod execute;
@@ -111,6 +112,7 @@ pub use analysis::{
     Bootstrap, Interval, PartialResiduals, Point, PointStatistic, Surface, Term, bootstrap,
     fit_points, partial_residuals, points, quantile, samples, surface,
 };
+pub use calibrate::{Candidate, Dim, Score, Search, best_of};
 pub use design::{Design, MAX_RUNS, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
 pub use execute::{MAX_THREADS_PER_CORE, Study, StudyObserver, StudySummary, max_threads};
