@@ -100,6 +100,7 @@ fn recentred(design: &Design, factor: Factor, centre: f64) -> Result<Design, Cli
     let Design::Lhs {
         seed,
         runs,
+        replicates,
         factors,
         ranges,
         sample_seed,
@@ -122,6 +123,7 @@ fn recentred(design: &Design, factor: Factor, centre: f64) -> Result<Design, Cli
     Ok(Design::Lhs {
         seed: *seed,
         runs: *runs,
+        replicates: *replicates,
         factors: factors.clone(),
         ranges,
         sample_seed: *sample_seed,
@@ -387,6 +389,7 @@ fn design_toml(design: &Design) -> String {
         Design::Lhs {
             seed,
             runs,
+            replicates,
             factors,
             ranges,
             sample_seed,
@@ -394,6 +397,9 @@ fn design_toml(design: &Design) -> String {
             shared_surface,
         } => {
             let _ = write!(s, "kind = \"lhs\"\nseed = {seed}\nruns = {runs}\n");
+            if *replicates > 1 {
+                let _ = writeln!(s, "replicates = {replicates}");
+            }
             let names: Vec<String> = factors.iter().map(|f| format!("\"{f}\"")).collect();
             let _ = writeln!(s, "factors = [{}]", names.join(", "));
             if !ranges.is_empty() {

@@ -71,7 +71,8 @@ impl RunSpec {
 /// [design]
 /// kind = "lhs"                # Table I: a Latin hypercube in log space
 /// seed = 7
-/// runs = 200
+/// runs = 200                           # design points
+/// replicates = 4                       # optional, default 1: seeds per point
 /// factors = ["rms", "velocity"]        # optional, default all eight
 /// ranges = { mass = [0.3, 3] }         # optional, default model.md §10
 /// sample_seed = 11                     # optional, default `seed`
@@ -130,8 +131,11 @@ pub enum Design {
     Lhs {
         /// Study seed.
         seed: u64,
-        /// Number of runs, ≥ 2.
+        /// Number of design points, ≥ 2 (runs: points × replicates).
         runs: usize,
+        /// Runs (seeds) per point, ≥ 1; default 1.
+        #[serde(default = "one")]
+        replicates: usize,
         /// The factors sampled; default all eight.
         #[serde(default = "all_factors")]
         factors: Vec<Factor>,
@@ -311,6 +315,7 @@ impl Design {
             Design::Lhs {
                 seed,
                 runs,
+                replicates,
                 factors,
                 ranges,
                 sample_seed,
@@ -319,6 +324,7 @@ impl Design {
             } => Design::Lhs {
                 seed,
                 runs,
+                replicates,
                 factors,
                 ranges: ranges
                     .into_iter()
@@ -425,12 +431,15 @@ impl Design {
             Design::Lhs {
                 seed,
                 runs,
+                replicates,
                 factors,
                 ranges,
                 sample_seed,
                 fixed: _,
                 shared_surface: _,
             } => {
+                check_replicates(*replicates)?;
+                check_size(runs.saturating_mul(*replicates), "fewer runs or replicates")?;
                 for f in ranges.keys() {
                     if !factors.contains(f) {
                         return Err(StudyError::config(
@@ -455,7 +464,24 @@ impl Design {
                         Ok((f, (lo, hi)))
                     })
                     .collect::<Result<Vec<_>, StudyError>>()?;
-                latin_hypercube(*seed, *runs, &sampled, sample_seed.unwrap_or(*seed))?
+                let points = latin_hypercube(*seed, *runs, &sampled, sample_seed.unwrap_or(*seed))?;
+                if *replicates == 1 {
+                    points
+                } else {
+                    // Each point's replicates next to each other, seeded by their index.
+                    let mut runs = Vec::with_capacity(points.len() * replicates);
+                    for p in points {
+                        for _ in 0..*replicates {
+                            let index = runs.len();
+                            runs.push(RunSpec {
+                                index,
+                                seed: run_seed(*seed, index),
+                                values: p.values.clone(),
+                            });
+                        }
+                    }
+                    runs
+                }
             }
         };
         let fixed = fixed(match self {
@@ -476,8 +502,9 @@ impl Design {
         }
         let shared = self.shared_surface();
         let replicates = match self {
-            Design::Grid { replicates, .. } | Design::Factorial { replicates, .. } => *replicates,
-            Design::Lhs { .. } => 1,
+            Design::Grid { replicates, .. }
+            | Design::Factorial { replicates, .. }
+            | Design::Lhs { replicates, .. } => *replicates,
         };
         for run in &mut runs {
             run.values.extend_from_slice(&fixed);

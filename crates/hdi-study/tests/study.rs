@@ -136,6 +136,20 @@ fn a_config_is_in_display_units_and_the_design_in_si() {
 }
 
 #[test]
+fn a_replicated_hypercube_repeats_each_point_on_its_own_seeds() {
+    let once = design(LHS);
+    let four = design(&format!("{LHS}replicates = 4\n"));
+    assert_eq!(four.len(), 4 * once.len());
+    for (k, r) in four.iter().enumerate() {
+        assert_eq!((r.index, r.seed), (k, run_seed(7, k)));
+        assert_eq!(r.values, once[k / 4].values);
+    }
+    // With a shared surface, replicate k of every point is on disk k.
+    let shared = design(&format!("{LHS}replicates = 4\nshared_surface = true\n"));
+    assert!(shared.iter().all(|r| r.seed == run_seed(7, r.index % 4)));
+}
+
+#[test]
 fn a_shared_surface_gives_replicate_k_of_every_point_one_seed() {
     let shared = design(&GRID.replace("replicates = 2", "replicates = 2\nshared_surface = true"));
     let own = design(GRID);
