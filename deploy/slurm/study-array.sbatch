@@ -18,8 +18,8 @@
 #
 # Threads: hdi runs one worker a CPU of --cpus-per-task (it reads SLURM_CPUS_PER_TASK).
 # Memory: one worker holds one run (its disk grid); docs/cluster.md has measurements.
-# Time: a shard of N shards holds runs/N runs, each some 0.5 to 2 CPU-seconds for
-# studies/table1.toml (docs/cluster.md).
+# Time: a shard holds 1/N of the design's runs; a run of studies/table1.toml takes 0.2
+# to 2.5 s on one core, 0.5 s on average (docs/cluster.md).
 #
 #SBATCH --job-name=hdi-study
 #SBATCH --cpus-per-task=4
