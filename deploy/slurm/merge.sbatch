@@ -4,8 +4,11 @@
 # fits its regression. deploy/slurm/submit submits it after the array
 # (--dependency=afterok:ARRAY_JOB); by hand:
 #
-#   sbatch --dependency=afterok:ARRAY_JOB --output=OUT/logs/merge-%j.out \
+#   sbatch --dependency=afterok:ARRAY_JOB --kill-on-invalid-dep=yes \
+#       --output=OUT/logs/merge-%j.out \
 #       deploy/slurm/merge.sbatch CONFIG OUT N [--preset P] [--set KEY=VALUE]...
+#
+# with CONFIG and OUT absolute, and the binary in $HDI (exported) or hdi on PATH.
 #
 # With the same CONFIG, --preset and --set as the array, so that the merge checks every
 # shard against the study they describe. A merge that finds runs missing fails (exit 2)

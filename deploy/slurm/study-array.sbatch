@@ -7,6 +7,8 @@
 #   sbatch --array=0-7 --output=OUT/logs/array-%A_%a.out \
 #       deploy/slurm/study-array.sbatch CONFIG OUT 8 [--preset P] [--set KEY=VALUE]...
 #
+# with CONFIG and OUT absolute, and the binary in $HDI (exported) or hdi on PATH.
+#
 # A task that runs again (resubmitted, requeued) resumes its shard: OUT/shard-K keeps
 # every run it finished, and hdi skips them ("N already done" in the task's output).
 # The shard is K/N from the task id and the N given here, not from
@@ -18,8 +20,8 @@
 #
 # Threads: hdi runs one worker a CPU of --cpus-per-task (it reads SLURM_CPUS_PER_TASK).
 # Memory: one worker holds one run (its disk grid); docs/cluster.md has measurements.
-# Time: a shard holds 1/N of the design's runs; a run of studies/table1.toml takes 0.2
-# to 2.5 s on one core, 0.5 s on average (docs/cluster.md).
+# Time: a shard holds 1/N of the design's runs; a run of studies/table1.toml takes
+# 0.42 CPU-seconds on average, at most some 2.5 s on one core (docs/cluster.md).
 #
 #SBATCH --job-name=hdi-study
 #SBATCH --cpus-per-task=4
