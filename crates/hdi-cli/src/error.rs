@@ -75,7 +75,8 @@ impl CliError {
                 | StudyError::CsvParse { .. }
                 | StudyError::Manifest { .. }
                 | StudyError::Incomplete { .. }
-                | StudyError::TooLarge { .. } => 2,
+                | StudyError::TooLarge { .. }
+                | StudyError::Threads { .. } => 2,
                 _ => 1,
             },
             CliError::Write { .. } | CliError::Plot { .. } | CliError::Run(_) => 1,

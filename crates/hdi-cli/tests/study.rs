@@ -297,6 +297,7 @@ fn threads_shards_and_design_factors_are_checked() {
         .arg(&out)
         .env("SLURM_ARRAY_TASK_ID", "3")
         .env("SLURM_ARRAY_TASK_MIN", "1")
+        .env("SLURM_ARRAY_TASK_MAX", "3")
         .env("SLURM_ARRAY_TASK_COUNT", "3")
         .env("SLURM_CPUS_PER_TASK", "1")
         .output()
@@ -310,4 +311,32 @@ fn threads_shards_and_design_factors_are_checked() {
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect();
     assert_eq!(indices, [2, 5, 8, 11]);
+    // A resubmission of some tasks (--array=3,7) has no whole range: refused, not run
+    // as another shard.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hdi"))
+        .args([
+            "study", "--quiet", "--config", &config, "--shard", "slurm", "--out",
+        ])
+        .arg(dir.path().join("partial"))
+        .env("SLURM_ARRAY_TASK_ID", "3")
+        .env("SLURM_ARRAY_TASK_MIN", "3")
+        .env("SLURM_ARRAY_TASK_MAX", "7")
+        .env("SLURM_ARRAY_TASK_COUNT", "2")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not a whole range"), "{}", stderr(&o));
+    // Too many threads from the allocation is named as such.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_hdi"))
+        .args(["study", "--quiet", "--config", &config, "--out"])
+        .arg(&out)
+        .env("SLURM_CPUS_PER_TASK", "100000")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("SLURM_CPUS_PER_TASK=100000"),
+        "{}",
+        stderr(&o)
+    );
 }

@@ -135,6 +135,18 @@ pub enum StudyError {
         /// The missing indices, as ranges (`3, 7-9`).
         missing: String,
     },
+    /// A thread count out of range.
+    #[error(
+        "{requested} threads is out of range: 1 to {max} ({} per core of this machine's {})",
+        crate::MAX_THREADS_PER_CORE,
+        max / crate::MAX_THREADS_PER_CORE
+    )]
+    Threads {
+        /// The count asked for.
+        requested: usize,
+        /// The most allowed, [`max_threads`](crate::max_threads).
+        max: usize,
+    },
     /// A design larger than a study can hold.
     #[error("the design has {runs} runs, more than the {max} a study allows: {hint}")]
     TooLarge {

@@ -159,18 +159,11 @@ impl<'a> Study<'a> {
     /// `n` worker threads.
     ///
     /// # Errors
-    /// [`StudyError::Config`] unless 1 ≤ n ≤ [`max_threads`].
+    /// [`StudyError::Threads`] unless 1 ≤ n ≤ [`max_threads`].
     pub fn threads(mut self, n: usize) -> Result<Study<'a>, StudyError> {
         let max = max_threads();
         if n == 0 || n > max {
-            return Err(StudyError::config(
-                "threads",
-                n,
-                format!(
-                    "1 to {max} ({MAX_THREADS_PER_CORE} per core of this machine's {})",
-                    max / MAX_THREADS_PER_CORE
-                ),
-            ));
+            return Err(StudyError::Threads { requested: n, max });
         }
         self.threads = Some(n);
         Ok(self)

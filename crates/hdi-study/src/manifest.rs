@@ -28,7 +28,8 @@ pub struct ManifestRun {
 /// it records. Two studies with equal manifests make the same rows.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Manifest {
-    /// Version of hdi-study that wrote it (for the record; not compared).
+    /// Version of hdi-study that wrote it: compared too, so that rows of another
+    /// build's solver are not joined (a build that changes numbers changes it).
     pub version: String,
     /// The inputs every run shares, as JSON: for a slider study, every key of the
     /// parameters the factors are set on (SI).
@@ -85,6 +86,12 @@ impl Manifest {
     #[must_use]
     pub fn differences(&self, other: &Manifest) -> Option<String> {
         let mut parts = Vec::new();
+        if self.version != other.version {
+            parts.push(format!(
+                "hdi {} there, {} here (rows of another build are not joined)",
+                self.version, other.version
+            ));
+        }
         let diffs = json_differences(&self.base, &other.base);
         if !diffs.is_empty() {
             parts.push(listed(
