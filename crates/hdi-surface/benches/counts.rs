@@ -1,0 +1,101 @@
+//! A fixed workload for instruction counts under callgrind (the figures of
+//! notes/issue17-surface.md), one function per figure so that
+//! `--toggle-collect` can count it alone:
+//!
+//! ```text
+//! valgrind --tool=callgrind --toggle-collect='*counts::generate_once*' \
+//!     target/release/deps/counts-<hash> generate
+//! valgrind --tool=callgrind --toggle-collect='*counts::sample_walk*' \
+//!     target/release/deps/counts-<hash> sample
+//! ```
+//!
+//! Run by `cargo bench` without a mode, it does both once and prints the wall
+//! times (a smoke test, not a measurement).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use hdi_surface::{HeightField, MovingAverage, Sample, Surface};
+
+/// Samples the walk takes: divide the instruction count by this.
+const SAMPLES: u32 = 1_000_000;
+
+/// One baseline surface, 4096 × 512, λ* = 10, exponential ACF.
+#[inline(never)]
+fn generate_once(generator: &MovingAverage, seed: u64) -> Surface {
+    generator.generate(seed).unwrap()
+}
+
+/// `SAMPLES` samples walking along X by 0.4 Δx as a pad does, in the first
+/// period (`wrapped` false) or through negative X and many periods.
+#[inline(never)]
+fn sample_walk(surface: &Surface, wrapped: bool) -> f64 {
+    let step = 0.8e-6;
+    let in_period = (surface.period_x() / step) as u32;
+    let mut acc = 0.0;
+    for k in 0..SAMPLES {
+        let x = if wrapped {
+            f64::from(k) * step * 37.0 - 1e-2
+        } else {
+            f64::from(k % in_period) * step
+        };
+        let s = surface.sample(black_box(x), black_box(3.1e-4 + 1e-7 * f64::from(k % 7)));
+        acc += s.height + s.slope_x + s.slope_y;
+    }
+    acc
+}
+
+/// One sample, not inlined: its code alone, for reading the assembly.
+#[inline(never)]
+fn sample_one(surface: &Surface, x: f64, y: f64) -> Sample {
+    surface.sample(x, y)
+}
+
+fn main() {
+    let mode = std::env::args().nth(1).unwrap_or_default();
+    let generator = MovingAverage::default();
+    match mode.as_str() {
+        "one" => {
+            let surface = generator.generate(7).unwrap();
+            black_box(sample_one(&surface, black_box(1e-4), black_box(3e-4)));
+        }
+        "time" => {
+            // Best of 30 walks, ns a sample (wall clock: noisy on a shared machine).
+            let surface = generator.generate(7).unwrap();
+            for wrapped in [false, true] {
+                let best = (0..30)
+                    .map(|_| {
+                        let t = Instant::now();
+                        black_box(sample_walk(&surface, wrapped));
+                        t.elapsed().as_secs_f64()
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                println!(
+                    "wrapped {wrapped}: {:.2} ns a sample",
+                    best * 1e9 / f64::from(SAMPLES)
+                );
+            }
+        }
+        "generate" => {
+            black_box(generate_once(&generator, 7));
+        }
+        "sample" | "sample-wrapped" => {
+            let surface = generator.generate(7).unwrap();
+            black_box(sample_walk(&surface, mode == "sample-wrapped"));
+        }
+        _ => {
+            let t = Instant::now();
+            let surface = generate_once(&generator, 7);
+            let generated = t.elapsed();
+            let t = Instant::now();
+            black_box(sample_walk(&surface, false));
+            let sampled = t.elapsed();
+            println!(
+                "counts (smoke): generate {:.1} ms, {} samples {:.1} ms",
+                generated.as_secs_f64() * 1e3,
+                SAMPLES,
+                sampled.as_secs_f64() * 1e3
+            );
+        }
+    }
+}
