@@ -6,10 +6,9 @@ use crate::error::{count, positive};
 use crate::interpolation::catmull_rom;
 use crate::{HeightField, Interpolation, Provenance, Sample, SurfaceError};
 
-/// Ghost nodes on each side of the padded copy: one before, two after, the
-/// reach of the 4 × 4 Catmull-Rom stencil of cell \[i, i + 1\].
-const PAD_BEFORE: usize = 1;
-const PAD_AFTER: usize = 2;
+/// Ghost rows stored with the heights: one before row 0, two after row
+/// ny − 1, the reach of the 4 × 4 Catmull-Rom stencil of cell \[j, j + 1\].
+const GHOST_ROWS: usize = 3;
 
 /// A periodic height field on a regular grid.
 ///
@@ -17,27 +16,30 @@ const PAD_AFTER: usize = 2;
 /// Y = j Δy and holds `heights()[j * nx + i]` (row-major, rows along Y). The
 /// field repeats with periods Lx = nx Δx and Ly = ny Δy (model.md §4).
 ///
-/// Besides the heights, a surface keeps a copy padded with wrapped ghost
-/// nodes so that [`sample`](HeightField::sample) reads its 4 × 4 stencil
-/// without any modulo: the hot path does two floors, a few compares and
-/// sixteen loads.
+/// The heights are stored with three wrapped ghost rows around them (row
+/// ny − 1 before row 0, rows 0 and 1 after row ny − 1: 3 nx values, not a
+/// copy of the grid), so that [`sample`](HeightField::sample) reads the four
+/// rows of its 4 × 4 stencil without any wrap; away from the three columns
+/// next to the X seam the stencil's columns are contiguous too, and the hot
+/// path does two floors, a compare and sixteen loads from one slice.
 #[derive(Clone, PartialEq)]
 pub struct Surface {
     nx: usize,
     ny: usize,
     dx: f64,
     dy: f64,
-    heights: Vec<f64>,
-    /// (ny + 3) rows of (nx + 3) nodes: node (i, j) of the period, for
-    /// i ∈ \[−1, nx + 1\], j ∈ \[−1, ny + 1\], at `(j + 1) * stride + i + 1`.
-    padded: Vec<f64>,
-    stride: usize,
+    /// (ny + 3) rows of nx nodes: row ny − 1 of the period, rows 0 … ny − 1,
+    /// rows 0 and 1; node (i, j) at `(j + 1) * nx + i`.
+    nodes: Vec<f64>,
     inv_dx: f64,
     inv_dy: f64,
     nx_f: f64,
     ny_f: f64,
     inv_nx: f64,
     inv_ny: f64,
+    /// Cells i with a contiguous stencil, 1 ≤ i ≤ nx − 3, are those with
+    /// i − 1 < `inner` = nx − 3 (0 for nx < 4: every cell wraps).
+    inner: usize,
     interpolation: Interpolation,
     provenance: Provenance,
 }
@@ -53,6 +55,24 @@ impl fmt::Debug for Surface {
             .field("provenance", &self.provenance)
             .finish_non_exhaustive()
     }
+}
+
+/// Length of the node storage of an nx × ny grid, (ny + 3) nx, or the error
+/// of a grid whose node count does not fit in usize.
+pub(crate) fn storage_len(nx: usize, ny: usize) -> Result<usize, SurfaceError> {
+    ny.checked_add(GHOST_ROWS)
+        .and_then(|rows| rows.checked_mul(nx))
+        .ok_or(SurfaceError::InvalidCount {
+            field: "nx * ny",
+            value: usize::MAX,
+            expected: "a grid whose node count fits in usize".to_owned(),
+        })
+}
+
+/// The heights of an nx × ny grid inside its node storage (see
+/// [`storage_len`]): rows 0 … ny − 1 of the period.
+pub(crate) fn heights_in(nodes: &mut [f64], nx: usize, ny: usize) -> &mut [f64] {
+    &mut nodes[nx..(ny + 1) * nx]
 }
 
 impl Surface {
@@ -84,7 +104,8 @@ impl Surface {
         Self::with_provenance(nx, ny, dx, dy, vec![0.0; nx * ny], Provenance::Flat)
     }
 
-    /// Validates and builds; every constructor ends here.
+    /// Validates and builds from nx · ny heights, adding the ghost rows in
+    /// the same allocation.
     pub(crate) fn with_provenance(
         nx: usize,
         ny: usize,
@@ -97,11 +118,8 @@ impl Surface {
         count("ny", ny)?;
         positive("dx", dx)?;
         positive("dy", dy)?;
-        let expected = nx.checked_mul(ny).ok_or(SurfaceError::InvalidCount {
-            field: "nx * ny",
-            value: usize::MAX,
-            expected: "a grid whose node count fits in usize".to_owned(),
-        })?;
+        let len = storage_len(nx, ny)?;
+        let expected = len - GHOST_ROWS * nx;
         if heights.len() != expected {
             return Err(SurfaceError::ShapeMismatch {
                 nx,
@@ -110,23 +128,43 @@ impl Surface {
                 found: heights.len(),
             });
         }
-        if let Some(k) = heights.iter().position(|h| !h.is_finite()) {
+        let mut nodes = heights;
+        nodes.reserve_exact(GHOST_ROWS * nx);
+        // Make room for the ghost row before row 0; the others follow.
+        nodes.splice(0..0, std::iter::repeat_n(0.0, nx));
+        Self::from_nodes(nx, ny, dx, dy, nodes, provenance)
+    }
+
+    /// Validates and builds from the node storage: (ny + 3) nx values of
+    /// which rows 1 ..= ny hold the heights (see [`storage_len`]); the ghost
+    /// rows are filled here, whatever they held. A generator writes its
+    /// heights there directly, so a surface costs no copy.
+    pub(crate) fn from_nodes(
+        nx: usize,
+        ny: usize,
+        dx: f64,
+        dy: f64,
+        mut nodes: Vec<f64>,
+        provenance: Provenance,
+    ) -> Result<Surface, SurfaceError> {
+        count("nx", nx)?;
+        count("ny", ny)?;
+        positive("dx", dx)?;
+        positive("dy", dy)?;
+        let len = storage_len(nx, ny)?;
+        nodes.resize(len, 0.0);
+        if let Some(k) = first_non_finite(heights_in(&mut nodes, nx, ny)) {
             return Err(SurfaceError::NonFiniteHeight {
                 i: k % nx,
                 j: k / nx,
-                value: heights[k],
+                value: nodes[nx + k],
             });
         }
-        let stride = nx + PAD_BEFORE + PAD_AFTER;
-        let rows = ny + PAD_BEFORE + PAD_AFTER;
-        let mut padded = Vec::with_capacity(stride * rows);
-        for jp in 0..rows {
-            // Row jp of the padded copy is row jp − 1 of the period, wrapped.
-            let j = (jp + ny * (PAD_BEFORE + 1) - PAD_BEFORE) % ny;
-            let row = &heights[j * nx..(j + 1) * nx];
-            padded
-                .extend((0..stride).map(|ip| row[(ip + nx * (PAD_BEFORE + 1) - PAD_BEFORE) % nx]));
-        }
+        // Ghost rows: row ny − 1 before row 0; rows 0 and 1 (1 mod ny) after.
+        let row = |j: usize| (j + 1) * nx;
+        nodes.copy_within(row(ny - 1)..row(ny - 1) + nx, 0);
+        nodes.copy_within(row(0)..row(0) + nx, row(ny));
+        nodes.copy_within(row(1 % ny)..row(1 % ny) + nx, row(ny + 1));
         let nx_f = nx as f64;
         let ny_f = ny as f64;
         Ok(Surface {
@@ -134,15 +172,14 @@ impl Surface {
             ny,
             dx,
             dy,
-            heights,
-            padded,
-            stride,
+            nodes,
             inv_dx: 1.0 / dx,
             inv_dy: 1.0 / dy,
             nx_f,
             ny_f,
             inv_nx: 1.0 / nx_f,
             inv_ny: 1.0 / ny_f,
+            inner: nx.saturating_sub(3),
             interpolation: Interpolation::default(),
             provenance,
         })
@@ -188,7 +225,7 @@ impl Surface {
     /// X = i Δx, Y = j Δy.
     #[must_use]
     pub fn heights(&self) -> &[f64] {
-        &self.heights
+        &self.nodes[self.nx..(self.ny + 1) * self.nx]
     }
 
     /// Height s \[m\] of node (i, j), indices taken modulo (n_x, n_y).
@@ -196,7 +233,7 @@ impl Surface {
     pub fn node(&self, i: isize, j: isize) -> f64 {
         let i = i.rem_euclid(self.nx as isize) as usize;
         let j = j.rem_euclid(self.ny as isize) as usize;
-        self.heights[j * self.nx + i]
+        self.nodes[(j + 1) * self.nx + i]
     }
 
     /// Where the surface came from: its kind, parameters and seed.
@@ -222,79 +259,81 @@ impl Surface {
     /// \[i, i + 1\] and fraction t ∈ \[0, 1\] within it.
     ///
     /// `u` = x/Δx inside the first period [0, n) is used as it is (the
-    /// common case, one predictable branch). Otherwise it is brought into
-    /// \[0, n\] as `rem_euclid` would, with a multiply by the precomputed 1/n
-    /// instead of a division; rounding may leave it a hair below 0 (then n is
-    /// added) or at n (then the index wraps to 0 with t = 0: the end of the
-    /// last cell is the start of the first). The clamp keeps absurdly far
-    /// coordinates (|x| ≥ 2^51 Δx, where no digit of the fraction is left)
-    /// finite; NaN stays NaN. Floors use [`floor_fast`], not `f64::floor`,
-    /// which is a libm call on baseline x86-64. The index is in [0, n) for
-    /// every input.
+    /// common case, one predictable branch); otherwise [`locate_wrapped`]
+    /// brings it there. The index comes from the bits of the floor's float
+    /// sum ([`floor_index`]): no saturating float → integer cast, no
+    /// division. The index is in [0, n) for every input; NaN gives a NaN
+    /// fraction.
     #[inline(always)]
     fn locate(u: f64, n: usize, n_f: f64, inv_n: f64) -> (usize, f64) {
-        let r = if (0.0..n_f).contains(&u) {
-            u
+        if (0.0..n_f).contains(&u) {
+            let (f, i) = floor_index(u);
+            (i, u - f)
         } else {
-            let mut r = u - floor_fast(u * inv_n) * n_f;
-            if r < 0.0 {
-                r += n_f;
-            }
-            r.clamp(0.0, n_f)
-        };
-        let f = floor_fast(r);
-        let t = r - f;
-        // `as` saturates (NaN → 0); f ∈ [0, n] here.
-        let i = f as usize;
-        let i = if i >= n { i.wrapping_sub(n) } else { i };
-        (i.min(n - 1), t)
-    }
-
-    #[inline(always)]
-    fn sample_catmull_rom(&self, x: f64, y: f64) -> Sample {
-        let (i, tx) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
-        let (j, ty) = Self::locate(y * self.inv_dy, self.ny, self.ny_f, self.inv_ny);
-        let (wx, dwx) = catmull_rom(tx);
-        let (wy, dwy) = catmull_rom(ty);
-        // Stencil columns i − 1 ..= i + 2 are padded columns i ..= i + 3, rows
-        // likewise.
-        let base = j * self.stride + i;
-        let block = &self.padded[base..base + 3 * self.stride + 4];
-        let (r0, r1, r2, r3) = (
-            row4(block, 0),
-            row4(block, self.stride),
-            row4(block, 2 * self.stride),
-            row4(block, 3 * self.stride),
-        );
-        // Along X within each of the four rows: the value and d/dt_x.
-        let v = [
-            dot4(&wx, &r0),
-            dot4(&wx, &r1),
-            dot4(&wx, &r2),
-            dot4(&wx, &r3),
-        ];
-        let a = [
-            dot4(&dwx, &r0),
-            dot4(&dwx, &r1),
-            dot4(&dwx, &r2),
-            dot4(&dwx, &r3),
-        ];
-        Sample {
-            height: dot4(&wy, &v),
-            slope_x: dot4(&wy, &a) * self.inv_dx,
-            slope_y: dot4(&dwy, &v) * self.inv_dy,
+            locate_wrapped(u, n, n_f, inv_n)
         }
     }
 
+    /// The Catmull-Rom sample at (x, y) \[m\].
     #[inline(always)]
+    fn sample_catmull_rom(&self, x: f64, y: f64) -> Sample {
+        let (i, tx) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
+        self.catmull_rom_at(i, || catmull_rom(tx), y)
+    }
+
+    /// The Catmull-Rom sample in cell column `i` at y \[m\], `x_weights`
+    /// giving the X weights and their derivatives (called once, after the
+    /// stencil is read: the order the compiler schedules best).
+    #[inline(always)]
+    fn catmull_rom_at(&self, i: usize, x_weights: impl FnOnce() -> Weights, y: f64) -> Sample {
+        let (j, ty) = Self::locate(y * self.inv_dy, self.ny, self.ny_f, self.inv_ny);
+        if i.wrapping_sub(1) < self.inner {
+            // Rows j − 1 ..= j + 2 are storage rows j ..= j + 3, and columns
+            // i − 1 ..= i + 2 are consecutive: four runs of four nodes.
+            let nx = self.nx;
+            let block = &self.nodes[j * nx + i - 1..];
+            let (r0, rest) = block.split_at(nx);
+            let (r1, rest) = rest.split_at(nx);
+            let (r2, r3) = rest.split_at(nx);
+            let stencil = [row4(r0), row4(r1), row4(r2), row4(r3)];
+            combine(&stencil, &x_weights(), ty, self.inv_dx, self.inv_dy)
+        } else {
+            self.catmull_rom_at_seam(i, &x_weights(), j, ty)
+        }
+    }
+
+    /// [`catmull_rom_at`](Self::catmull_rom_at) in the cells whose stencil
+    /// columns wrap around the X seam (i = 0, nx − 2, nx − 1, or any cell of
+    /// a grid under four columns): three cells of a row, rarely sampled,
+    /// kept out of line.
+    #[cold]
+    #[inline(never)]
+    fn catmull_rom_at_seam(&self, i: usize, wx: &Weights, j: usize, ty: f64) -> Sample {
+        let nx = self.nx;
+        let before = if i == 0 { nx - 1 } else { i - 1 };
+        let after = if i + 1 == nx { 0 } else { i + 1 };
+        let after2 = if after + 1 == nx { 0 } else { after + 1 };
+        let mut stencil = [[0.0; 4]; 4];
+        for (k, out) in stencil.iter_mut().enumerate() {
+            let row = &self.nodes[(j + k) * nx..(j + k + 1) * nx];
+            *out = [row[before], row[i], row[after], row[after2]];
+        }
+        combine(&stencil, wx, ty, self.inv_dx, self.inv_dy)
+    }
+
+    /// The bilinear sample at (x, y) \[m\]: for comparisons only, kept out
+    /// of line so that the Catmull-Rom path inlines into callers whole.
+    #[inline(never)]
     fn sample_bilinear(&self, x: f64, y: f64) -> Sample {
         let (i, tx) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
         let (j, ty) = Self::locate(y * self.inv_dy, self.ny, self.ny_f, self.inv_ny);
-        let start = (j + PAD_BEFORE) * self.stride + i + PAD_BEFORE;
-        let h00 = self.padded[start];
-        let h10 = self.padded[start + 1];
-        let h01 = self.padded[start + self.stride];
-        let h11 = self.padded[start + self.stride + 1];
+        let i1 = if i + 1 == self.nx { 0 } else { i + 1 };
+        // Rows j and j + 1 are storage rows j + 1 and j + 2 (a ghost row for
+        // j = ny − 1).
+        let r0 = (j + 1) * self.nx;
+        let r1 = r0 + self.nx;
+        let h = &self.nodes;
+        let (h00, h10, h01, h11) = (h[r0 + i], h[r0 + i1], h[r1 + i], h[r1 + i1]);
         let bottom = h00 + tx * (h10 - h00);
         let top = h01 + tx * (h11 - h01);
         Sample {
@@ -305,24 +344,115 @@ impl Surface {
     }
 }
 
+/// Catmull-Rom weights of a cell's four nodes along one axis and their
+/// derivatives d/dt, as [`catmull_rom`] gives them.
+type Weights = ([f64; 4], [f64; 4]);
+
+/// The Catmull-Rom sample of a 4 × 4 `stencil` (rows j − 1 ..= j + 2 by
+/// columns i − 1 ..= i + 2) with the X weights `wx` and the fraction `ty`
+/// of the cell along Y, with the inverse spacings \[1/m\].
+///
+/// Along X within each of the four rows first (the value and d/dt_x), then
+/// along Y, each sum of four in two independent pairs ([`dot4`]).
+#[inline(always)]
+fn combine(stencil: &[[f64; 4]; 4], wx: &Weights, ty: f64, inv_dx: f64, inv_dy: f64) -> Sample {
+    let [r0, r1, r2, r3] = stencil;
+    let (wx, dwx) = (&wx.0, &wx.1);
+    let v = [dot4(wx, r0), dot4(wx, r1), dot4(wx, r2), dot4(wx, r3)];
+    let a = [dot4(dwx, r0), dot4(dwx, r1), dot4(dwx, r2), dot4(dwx, r3)];
+    let (wy, dwy) = catmull_rom(ty);
+    Sample {
+        height: dot4(&wy, &v),
+        slope_x: dot4(&wy, &a) * inv_dx,
+        slope_y: dot4(&dwy, &v) * inv_dy,
+    }
+}
+
+/// Index of the first NaN or infinite value of `v`, if any.
+///
+/// The common answer is none, after one pass: h − h is 0 for a finite h and
+/// NaN otherwise, summed in eight independent lanes (which the compiler
+/// vectorizes, unlike a search that stops at the first hit).
+#[allow(
+    clippy::eq_op,
+    reason = "h − h is the test: 0 for finite h, NaN for NaN and ±∞"
+)]
+fn first_non_finite(v: &[f64]) -> Option<usize> {
+    let mut lanes = [0.0f64; 8];
+    let mut chunks = v.chunks_exact(8);
+    for c in &mut chunks {
+        for (l, h) in lanes.iter_mut().zip(c) {
+            *l += h - h;
+        }
+    }
+    let tail_finite = chunks.remainder().iter().all(|h| h.is_finite());
+    if tail_finite && lanes.iter().all(|l| *l == 0.0) {
+        None
+    } else {
+        v.iter().position(|h| !h.is_finite())
+    }
+}
+
+/// The wrapped case of [`Surface::locate`], u outside [0, n): u is brought
+/// into \[0, n\] as `rem_euclid` would, with a multiply by the precomputed
+/// 1/n instead of a division; rounding may leave it a hair below 0 (then n
+/// is added) or at n (then the index wraps to 0 with t = 0: the end of the
+/// last cell is the start of the first). The clamp keeps absurdly far
+/// coordinates (|x| ≥ 2^51 Δx, where no digit of the fraction is left)
+/// finite; NaN stays NaN, with index 0.
+#[inline(always)]
+fn locate_wrapped(u: f64, n: usize, n_f: f64, inv_n: f64) -> (usize, f64) {
+    let mut r = u - floor_fast(u * inv_n) * n_f;
+    if r < 0.0 {
+        r += n_f;
+    }
+    let r = r.clamp(0.0, n_f);
+    let (f, i) = floor_index(r);
+    // i = n at r = n wraps to 0, and so does NaN's index (as a saturating
+    // cast would give).
+    (if i < n { i } else { 0 }, r - f)
+}
+
+/// 1.5 · 2^52: added to |v| < 2^51, it leaves round(v) in the low bits of the
+/// sum's mantissa, and subtracted again, round(v) as a float.
+const MAGIC: f64 = 6_755_399_441_055_744.0;
+
 /// ⌊v⌋ for |v| < 2^51 without a libm call: adding and subtracting 1.5·2^52
 /// rounds to the nearest integer (round-to-nearest-even arithmetic), and one
 /// compare steps down where that rounded up. Beyond 2^51 it returns a nearby
-/// integer-valued float, which [`Surface::locate`] tolerates.
+/// integer-valued float, which [`locate_wrapped`] tolerates.
 #[inline(always)]
 fn floor_fast(v: f64) -> f64 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
     let r = (v + MAGIC) - MAGIC;
-    if r > v { r - 1.0 } else { r }
+    // r − 0 is r, even −0: a select of the step, not a branch on it (which
+    // way rounding went is a coin toss for points spread over a cell).
+    r - if r > v { 1.0 } else { 0.0 }
 }
 
-/// Four consecutive nodes of `block` from `start` (in range by construction).
+/// ⌊v⌋ as a float and as an index, for 0 ≤ v < 2^51 (or NaN: then a NaN
+/// float and some index): the float as [`floor_fast`], the index read from
+/// the bits of v + 1.5·2^52, whose mantissa's low bits hold round(v) — no
+/// float → integer conversion at all.
 #[inline(always)]
-fn row4(block: &[f64], start: usize) -> [f64; 4] {
-    match block.get(start..start + 4) {
-        Some(&[a, b, c, d]) => [a, b, c, d],
-        _ => [0.0; 4],
-    }
+fn floor_index(v: f64) -> (f64, usize) {
+    let sum = v + MAGIC;
+    let r = sum - MAGIC;
+    // v ≥ 0 (or NaN, whose bits are larger still): no underflow.
+    let k = sum.to_bits().wrapping_sub(MAGIC.to_bits()) as usize;
+    // r = round(v) > v ≥ 0 means r ≥ 1 and k ≥ 1; as in `floor_fast`, the
+    // step is selected, not branched on.
+    let up = r > v;
+    (
+        r - if up { 1.0 } else { 0.0 },
+        k.wrapping_sub(usize::from(up)),
+    )
+}
+
+/// The first four nodes of `row`.
+#[inline(always)]
+fn row4(row: &[f64]) -> [f64; 4] {
+    let four: &[f64; 4] = row[..4].try_into().unwrap_or(&[0.0; 4]);
+    *four
 }
 
 /// Σ w_k v_k over four terms, in two independent pairs.
@@ -335,7 +465,10 @@ impl HeightField for Surface {
     /// Height and slopes at (x, y) \[m\] from the surface's interpolant,
     /// periodic in both directions; the slopes are the exact derivatives of
     /// the same interpolant.
-    #[inline]
+    ///
+    /// Always inlined: it is the slider's hot path, and a call costs a
+    /// tenth of the sample (the result comes back through memory).
+    #[inline(always)]
     fn sample(&self, x: f64, y: f64) -> Sample {
         match self.interpolation {
             Interpolation::CatmullRom => self.sample_catmull_rom(x, y),
@@ -398,13 +531,214 @@ mod tests {
     }
 
     #[test]
-    fn padded_copy_wraps_the_period() {
-        let h: Vec<f64> = (0..12).map(f64::from).collect();
-        let s = Surface::from_heights(4, 3, 1.0, 1.0, h).unwrap();
-        for jp in 0..s.ny + 3 {
-            for ip in 0..s.nx + 3 {
-                let want = s.node(ip as isize - 1, jp as isize - 1);
-                assert_eq!(s.padded[jp * s.stride + ip], want);
+    fn first_non_finite_finds_the_first_bad_height() {
+        for n in [0usize, 1, 7, 8, 9, 64, 67] {
+            let v: Vec<f64> = (0..n).map(|k| k as f64 - 3.5).collect();
+            assert_eq!(first_non_finite(&v), None);
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for at in 0..n {
+                    let mut w = v.clone();
+                    w[at] = bad;
+                    if at + 2 < n {
+                        w[at + 2] = f64::NAN;
+                    }
+                    assert_eq!(first_non_finite(&w), Some(at), "{n} {at} {bad}");
+                }
+            }
+        }
+    }
+
+    /// The sampler as it was before issue 17, verbatim but for names: a copy
+    /// of the grid padded with wrapped ghost nodes (one before, two after each
+    /// axis), the cell found with a saturating float → integer cast. The new
+    /// sampler must give its results bit for bit.
+    mod reference {
+        use super::{dot4, floor_fast};
+        use crate::interpolation::catmull_rom;
+        use crate::{Sample, Surface};
+
+        pub(super) struct Padded {
+            nx: usize,
+            ny: usize,
+            padded: Vec<f64>,
+            stride: usize,
+            inv_dx: f64,
+            inv_dy: f64,
+            nx_f: f64,
+            ny_f: f64,
+            inv_nx: f64,
+            inv_ny: f64,
+        }
+
+        impl Padded {
+            pub(super) fn new(s: &Surface) -> Padded {
+                let (nx, ny) = (s.nx(), s.ny());
+                let stride = nx + 3;
+                let mut padded = Vec::with_capacity(stride * (ny + 3));
+                for jp in 0..ny + 3 {
+                    let j = (jp + ny * 2 - 1) % ny;
+                    let row = &s.heights()[j * nx..(j + 1) * nx];
+                    padded.extend((0..stride).map(|ip| row[(ip + nx * 2 - 1) % nx]));
+                }
+                let (nx_f, ny_f) = (nx as f64, ny as f64);
+                Padded {
+                    nx,
+                    ny,
+                    padded,
+                    stride,
+                    inv_dx: 1.0 / s.dx(),
+                    inv_dy: 1.0 / s.dy(),
+                    nx_f,
+                    ny_f,
+                    inv_nx: 1.0 / nx_f,
+                    inv_ny: 1.0 / ny_f,
+                }
+            }
+
+            fn locate(u: f64, n: usize, n_f: f64, inv_n: f64) -> (usize, f64) {
+                let r = if (0.0..n_f).contains(&u) {
+                    u
+                } else {
+                    let mut r = u - floor_fast(u * inv_n) * n_f;
+                    if r < 0.0 {
+                        r += n_f;
+                    }
+                    r.clamp(0.0, n_f)
+                };
+                let f = floor_fast(r);
+                let t = r - f;
+                let i = f as usize;
+                let i = if i >= n { i.wrapping_sub(n) } else { i };
+                (i.min(n - 1), t)
+            }
+
+            fn row4(block: &[f64], start: usize) -> [f64; 4] {
+                match block.get(start..start + 4) {
+                    Some(&[a, b, c, d]) => [a, b, c, d],
+                    _ => [0.0; 4],
+                }
+            }
+
+            pub(super) fn catmull_rom(&self, x: f64, y: f64) -> Sample {
+                let (i, tx) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
+                let (j, ty) = Self::locate(y * self.inv_dy, self.ny, self.ny_f, self.inv_ny);
+                let (wx, dwx) = catmull_rom(tx);
+                let (wy, dwy) = catmull_rom(ty);
+                let base = j * self.stride + i;
+                let block = &self.padded[base..base + 3 * self.stride + 4];
+                let r = [0, 1, 2, 3].map(|k| Self::row4(block, k * self.stride));
+                let v = r.map(|r| dot4(&wx, &r));
+                let a = r.map(|r| dot4(&dwx, &r));
+                Sample {
+                    height: dot4(&wy, &v),
+                    slope_x: dot4(&wy, &a) * self.inv_dx,
+                    slope_y: dot4(&dwy, &v) * self.inv_dy,
+                }
+            }
+
+            pub(super) fn bilinear(&self, x: f64, y: f64) -> Sample {
+                let (i, tx) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
+                let (j, ty) = Self::locate(y * self.inv_dy, self.ny, self.ny_f, self.inv_ny);
+                let start = (j + 1) * self.stride + i + 1;
+                let h00 = self.padded[start];
+                let h10 = self.padded[start + 1];
+                let h01 = self.padded[start + self.stride];
+                let h11 = self.padded[start + self.stride + 1];
+                let bottom = h00 + tx * (h10 - h00);
+                let top = h01 + tx * (h11 - h01);
+                Sample {
+                    height: bottom + ty * (top - bottom),
+                    slope_x: ((1.0 - ty) * (h10 - h00) + ty * (h11 - h01)) * self.inv_dx,
+                    slope_y: (top - bottom) * self.inv_dy,
+                }
+            }
+        }
+    }
+
+    /// Bit patterns of a sample, NaNs all alike.
+    fn bits(s: Sample) -> [u64; 3] {
+        [s.height, s.slope_x, s.slope_y].map(|v| if v.is_nan() { u64::MAX } else { v.to_bits() })
+    }
+
+    /// Coordinates that probe every branch: random ones within a period,
+    /// negative ones, ones many periods away and absurdly far, exact cell
+    /// edges and their neighbouring floats either side, period ends, zeros
+    /// of both signs and non-finite values.
+    fn probes(n: usize, d: f64, rng: &mut impl FnMut() -> f64) -> Vec<f64> {
+        let period = n as f64 * d;
+        let mut v = Vec::new();
+        for _ in 0..300 {
+            v.push(rng() * period);
+            v.push(-rng() * period);
+            v.push((rng() - 0.5) * 2e3 * period);
+            v.push((rng() - 0.5) * 1e15 * d);
+        }
+        for k in -3..=(n as i64 + 3) {
+            let edge = k as f64 * d;
+            v.extend([edge, edge.next_up(), edge.next_down()]);
+            let edge = k as f64 * d + 7.0 * period;
+            v.extend([edge, edge.next_up(), edge.next_down()]);
+        }
+        v.extend([
+            0.0,
+            -0.0,
+            period,
+            -period,
+            period.next_down(),
+            (-period).next_up(),
+            -1e-300,
+            1e-300,
+            f64::MIN_POSITIVE,
+            1e300,
+            -1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ]);
+        v
+    }
+
+    #[test]
+    fn sampler_is_bit_identical_to_the_padded_copy_sampler() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        // SplitMix64 → uniform in [0, 1).
+        let mut rng = move || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            (z ^ (z >> 31)) as f64 / 2f64.powi(64)
+        };
+        for (nx, ny, dx, dy) in [
+            (64, 48, 2e-6, 2e-6),
+            (37, 29, 2.5e-6, 1.7e-6),
+            (4, 4, 1.0, 1.0),
+            (3, 5, 0.1, 0.3),
+            (2, 1, 1e-3, 2e-3),
+            (1, 1, 1.0, 1.0),
+            (1, 7, 1.0, 0.5),
+            (4800, 6, 2e-6, 2e-6),
+        ] {
+            let heights: Vec<f64> = (0..nx * ny).map(|_| rng() - 0.5).collect();
+            assert!(heights.iter().all(|h| h.is_finite()));
+            let s = Surface::from_heights(nx, ny, dx, dy, heights).unwrap();
+            let old = reference::Padded::new(&s);
+            let bilinear = s.clone().with_interpolation(Interpolation::Bilinear);
+            let xs = probes(nx, dx, &mut rng);
+            let ys = probes(ny, dy, &mut rng);
+            for k in 0..xs.len().max(ys.len()) {
+                let x = xs[k % xs.len()];
+                // Each x against every 7th y probe, and y probe k too (so
+                // every y probe is met).
+                let own = ys[k % ys.len()];
+                for &y in ys.iter().skip(k % 7).step_by(7).chain([&own]) {
+                    let (c, o) = (s.sample(x, y), old.catmull_rom(x, y));
+                    assert_eq!(bits(c), bits(o), "{nx}x{ny} ({x:e}, {y:e})");
+                    let (b, o) = (bilinear.sample(x, y), old.bilinear(x, y));
+                    assert_eq!(bits(b), bits(o), "bilinear {nx}x{ny} ({x:e}, {y:e})");
+                }
             }
         }
     }
