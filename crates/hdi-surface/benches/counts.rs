@@ -7,6 +7,8 @@
 //!     target/release/deps/counts-<hash> generate
 //! valgrind --tool=callgrind --toggle-collect='*counts::sample_walk*' \
 //!     target/release/deps/counts-<hash> sample
+//! valgrind --tool=callgrind --toggle-collect='*counts::pads_*' \
+//!     target/release/deps/counts-<hash> pads
 //! ```
 //!
 //! Run by `cargo bench` without a mode, it does both once and prints the wall
@@ -45,6 +47,43 @@ fn sample_walk(surface: &Surface, wrapped: bool) -> f64 {
     acc
 }
 
+/// The baseline slider's three pads at disk X = x (model.md §10): pads 2
+/// and 3 share their X.
+fn pads(x: f64) -> [(f64, f64); 3] {
+    [
+        (x - 0.5e-3, 0.0),
+        (x + 0.25e-3, 0.4e-3),
+        (x + 0.25e-3, -0.4e-3),
+    ]
+}
+
+/// `SAMPLES / 3` steps of the three pads, one `sample` each.
+#[inline(never)]
+fn pads_sample(surface: &Surface) -> f64 {
+    let mut acc = 0.0;
+    for k in 0..SAMPLES / 3 {
+        for (x, y) in pads(black_box(f64::from(k % 8000) * 0.8e-6)) {
+            let s = surface.sample(x, y);
+            acc += s.height + s.slope_x + s.slope_y;
+        }
+    }
+    acc
+}
+
+/// The same steps, one `sample_many` each.
+#[inline(never)]
+fn pads_sample_many(surface: &Surface) -> f64 {
+    let mut acc = 0.0;
+    let mut out = [Sample::default(); 3];
+    for k in 0..SAMPLES / 3 {
+        surface.sample_many(&pads(black_box(f64::from(k % 8000) * 0.8e-6)), &mut out);
+        for s in &out {
+            acc += s.height + s.slope_x + s.slope_y;
+        }
+    }
+    acc
+}
+
 /// One sample, not inlined: its code alone, for reading the assembly.
 #[inline(never)]
 fn sample_one(surface: &Surface, x: f64, y: f64) -> Sample {
@@ -55,6 +94,11 @@ fn main() {
     let mode = std::env::args().nth(1).unwrap_or_default();
     let generator = MovingAverage::default();
     match mode.as_str() {
+        "pads" => {
+            let surface = generator.generate(7).unwrap();
+            black_box(pads_sample(&surface));
+            black_box(pads_sample_many(&surface));
+        }
         "one" => {
             let surface = generator.generate(7).unwrap();
             black_box(sample_one(&surface, black_box(1e-4), black_box(3e-4)));

@@ -13,13 +13,13 @@
 //! three fields in registers). The ids ending in "fields" pass each field to
 //! `black_box` instead, which costs three stores and no reload.
 //!
-//! "three pads" samples the baseline slider's three pads, pads 2 and 3 at
-//! the same X: three `sample` calls.
+//! "three pads" samples the baseline slider's three pads at once, pads 2 and
+//! 3 at the same X: three `sample` calls against one `sample_many`.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hdi_surface::{HeightField, Interpolation, MovingAverage, Surface};
+use hdi_surface::{HeightField, Interpolation, MovingAverage, Sample, Surface};
 
 /// Step of the walk along X \[m\].
 const STEP: f64 = 0.8e-6;
@@ -88,6 +88,16 @@ fn three_pads(c: &mut Criterion, size: &str, surface: &Surface) {
                 black_box(s.slope_x);
                 black_box(s.slope_y);
             }
+        });
+    });
+    let mut k = 0u32;
+    c.bench_function(&format!("three pads {size}, sample_many"), |b| {
+        let mut out = [Sample::default(); 3];
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let points = black_box(pads(walk_x(k, steps, false)));
+            surface.sample_many(&points, &mut out);
+            black_box(&out);
         });
     });
 }

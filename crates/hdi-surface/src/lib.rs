@@ -27,7 +27,8 @@
 //!
 //! ## Main items
 //!
-//! - [`HeightField`]: the trait the slider samples ([`Sample`]: height and slopes).
+//! - [`HeightField`]: the trait the slider samples ([`Sample`]: height and
+//!   slopes; [`HeightField::sample_many`] for several points at once).
 //! - [`Surface`]: the periodic grid, with [`Interpolation`] (Catmull-Rom by
 //!   default), [`Provenance`] and `.npy` input/output.
 //! - Generators: [`MovingAverage`] (FFT filter, exact at every lag),

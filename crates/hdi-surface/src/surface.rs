@@ -476,6 +476,42 @@ impl HeightField for Surface {
         }
     }
 
+    /// As [`sample`](HeightField::sample) at each point, bit for bit; a
+    /// point whose x is that of the point before it (the same bits) reuses
+    /// its cell column and X weights.
+    #[inline]
+    fn sample_many(&self, points: &[(f64, f64)], out: &mut [Sample]) {
+        assert_eq!(
+            points.len(),
+            out.len(),
+            "sample_many: as many outputs as points"
+        );
+        if self.interpolation != Interpolation::CatmullRom {
+            for (o, &(x, y)) in out.iter_mut().zip(points) {
+                *o = self.sample(x, y);
+            }
+            return;
+        }
+        // The X half of the previous point: the bits of its x, its cell
+        // column and its weights; the bits start as the complement of the
+        // first point's, so that the first point computes its own.
+        let Some(&(first, _)) = points.first() else {
+            return;
+        };
+        let mut bits = !first.to_bits();
+        let mut i = 0;
+        let mut wx = ([0.0; 4], [0.0; 4]);
+        for (o, &(x, y)) in out.iter_mut().zip(points) {
+            if x.to_bits() != bits {
+                bits = x.to_bits();
+                let (cell, t) = Self::locate(x * self.inv_dx, self.nx, self.nx_f, self.inv_nx);
+                i = cell;
+                wx = catmull_rom(t);
+            }
+            *o = self.catmull_rom_at(i, || wx, y);
+        }
+    }
+
     fn breakpoint_spacing(&self) -> Option<(f64, f64)> {
         Some((self.dx, self.dy))
     }
@@ -738,6 +774,21 @@ mod tests {
                     assert_eq!(bits(c), bits(o), "{nx}x{ny} ({x:e}, {y:e})");
                     let (b, o) = (bilinear.sample(x, y), old.bilinear(x, y));
                     assert_eq!(bits(b), bits(o), "bilinear {nx}x{ny} ({x:e}, {y:e})");
+                }
+                // Three pads, two of them at the same x, as the slider
+                // samples them.
+                let next = xs[(k + 1) % xs.len()];
+                let points = [
+                    (x, own),
+                    (x, ys[(k + 3) % ys.len()]),
+                    (next, ys[(k + 5) % ys.len()]),
+                ];
+                for field in [&s, &bilinear] {
+                    let mut out = [Sample::default(); 3];
+                    field.sample_many(&points, &mut out);
+                    for (p, got) in points.iter().zip(out) {
+                        assert_eq!(bits(got), bits(field.sample(p.0, p.1)), "{nx}x{ny} {p:?}");
+                    }
                 }
             }
         }
