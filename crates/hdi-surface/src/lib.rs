@@ -31,7 +31,8 @@
 //!   slopes; [`HeightField::sample_many`] for several points at once).
 //! - [`Surface`]: the periodic grid, with [`Interpolation`] (Catmull-Rom by
 //!   default), [`Provenance`] and `.npy` input/output.
-//! - Generators: [`MovingAverage`] (FFT filter, exact at every lag),
+//! - Generators: [`MovingAverage`] (FFT filter, exact at every lag; a
+//!   [`MovingAverageWorkspace`] keeps its plans and filter for the next surface),
 //!   [`PatirFilter`] (Patir's one-sided filter, anisotropic, for comparison),
 //!   [`Surface::sinusoidal`], [`Surface::flat`], [`Surface::from_heights`];
 //!   analytic fields [`Sinusoid`] and [`Flat`].
@@ -53,7 +54,8 @@
 //!   exp(−2.3) ≈ 10 %; λ* = λ/Δx.
 //! - Randomness: `rand_chacha::ChaCha8Rng::seed_from_u64(seed)`, N(0, 1) by
 //!   `rand_distr::StandardNormal`, drawn row by row; no entropy, no threads,
-//!   so a seed gives the same surface bit for bit everywhere.
+//!   and FFTs by rustfft's scalar kernels only, so a seed gives the same
+//!   surface bit for bit everywhere.
 //!
 //! ## References
 //!
@@ -84,7 +86,7 @@ pub use acf::{Acf, DECAY};
 pub use error::SurfaceError;
 pub use field::{Flat, HeightField, Sample};
 pub use interpolation::Interpolation;
-pub use moving_average::{MIN_PERIODS_IN_LAMBDA, MovingAverage};
+pub use moving_average::{MIN_PERIODS_IN_LAMBDA, MovingAverage, MovingAverageWorkspace};
 pub use patir::{MAX_KERNEL, PatirFilter, PatirKernel};
 pub use provenance::Provenance;
 pub use sinusoid::Sinusoid;

@@ -5,8 +5,13 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
+use std::fmt;
+
+use rustfft::num_complex::Complex;
+
 use crate::error::{count, positive};
 use crate::fft2::Fft2;
+use crate::surface::{heights_in, storage_len};
 use crate::{Acf, Provenance, Surface, SurfaceError};
 
 /// Smallest period in correlation lengths along each axis (model.md §4).
@@ -93,43 +98,229 @@ impl MovingAverage {
     /// `rand_distr::StandardNormal`, drawn row by row): the same seed gives
     /// the same heights bit for bit on any machine.
     ///
+    /// Each call plans the transforms and builds the filter afresh; to make
+    /// many surfaces, keep a [`MovingAverageWorkspace`] and call
+    /// [`generate_with`](Self::generate_with), which gives the same heights.
+    ///
     /// # Errors
     /// As [`validate`](Self::validate).
     pub fn generate(&self, seed: u64) -> Result<Surface, SurfaceError> {
+        self.generate_with(seed, &mut MovingAverageWorkspace::new())
+    }
+
+    /// Generates the surface of stream `seed` as [`generate`](Self::generate)
+    /// does, bit for bit, reusing what `workspace` holds from its last use:
+    /// the FFT plans and work arrays if the grid's shape is the same, and the
+    /// filter too if every parameter but `rms` is the same. A study thread
+    /// making many surfaces keeps one workspace and passes it each time.
+    ///
+    /// # Errors
+    /// As [`validate`](Self::validate).
+    pub fn generate_with(
+        &self,
+        seed: u64,
+        workspace: &mut MovingAverageWorkspace,
+    ) -> Result<Surface, SurfaceError> {
         self.validate()?;
         let (nx, ny) = (self.nx, self.ny);
-        let mut fft = Fft2::new(nx, ny);
+        // The surface's own node storage, heights in the middle: generated
+        // there, it is never copied.
+        let mut storage = vec![0.0; storage_len(nx, ny)?];
+        let heights = heights_in(&mut storage, nx, ny);
+        let (fft, amplitude) = workspace.prepare(self);
+        let half_y = ny / 2 + 1;
 
-        // Filter amplitude √S from the DFT of the symmetric lag grid. S is real
-        // (C is even), up to rounding; negatives come only from truncation.
-        let mut lags: Vec<f64> = (0..ny)
-            .flat_map(|j| (0..nx).map(move |i| (i, j)))
-            .map(|(i, j)| self.target(i, j))
-            .collect();
-        let mut filter = fft.spectrum_vec();
-        fft.forward(&mut lags, &mut filter);
-        let amplitude: Vec<f64> = filter.iter().map(|s| s.re.max(0.0).sqrt()).collect();
-
-        let mut heights = white_noise(nx * ny, seed);
-        let mut spectrum = filter; // reuse the allocation
-        fft.forward(&mut heights, &mut spectrum);
-        for (x, a) in spectrum.iter_mut().zip(&amplitude) {
-            *x *= *a;
-        }
-        fft.inverse(&mut spectrum, &mut heights);
-        normalise(&mut heights, self.rms);
-        Surface::with_provenance(
+        // η row by row into the grid as the row transforms reach it, then
+        // each half-spectrum column times √S, then back (model.md §4).
+        let mut fill = noise(seed);
+        fft.filter(heights, &mut fill, |kx, column| {
+            // √S is even in ky: bin ky and bin ny − ky share a value.
+            let a = &amplitude[kx * half_y..(kx + 1) * half_y];
+            let (low, high) = column.split_at_mut(half_y);
+            for (x, &a) in low.iter_mut().zip(a) {
+                *x *= a;
+            }
+            // ky ∈ [ny/2 + 1, ny) takes the value of ny − ky ∈ [1, (ny − 1)/2].
+            let mirrored = &a[1..=high.len()];
+            for (x, &a) in high.iter_mut().zip(mirrored.iter().rev()) {
+                *x *= a;
+            }
+        });
+        normalise(heights, self.rms);
+        Surface::from_nodes(
             nx,
             ny,
             self.dx,
             self.dy,
-            heights,
+            storage,
             Provenance::MovingAverage {
                 params: *self,
                 seed,
             },
         )
     }
+
+    /// Whether `other` has the same filter √S: every field but `rms` equal.
+    fn same_filter(&self, other: &MovingAverage) -> bool {
+        let bits = |m: &MovingAverage| {
+            (
+                m.lambda_star.to_bits(),
+                m.acf,
+                m.nx,
+                m.ny,
+                m.dx.to_bits(),
+                m.dy.to_bits(),
+            )
+        };
+        bits(self) == bits(other)
+    }
+
+    /// The filter amplitude √S on the quadrant kx ∈ \[0, nx/2\],
+    /// ky ∈ \[0, ny/2\], kx-major (`kx * (ny/2 + 1) + ky`); the rest of the
+    /// spectrum follows by symmetry, √S(kx, ky) = √S(±kx, ±ky).
+    ///
+    /// S is the DFT of the target C on the full symmetric lag grid (model.md
+    /// §4). C is even in both lags, so S is real and even: C is evaluated on
+    /// one quadrant of lags only, each row's DFT is real (two rows go into one
+    /// complex transform as its real and imaginary parts), and so is each
+    /// column's (two columns a transform likewise). Negative S, from
+    /// truncation only, is clipped to 0.
+    fn amplitude(&self, fft: &mut Fft2) -> Vec<f64> {
+        let (nx, ny) = (self.nx, self.ny);
+        let (half_x, half_y) = (nx / 2 + 1, ny / 2 + 1);
+
+        // Row transforms R(kx, j) = Σ_i C(i, j) e^{−2πi kx i/nx} of the lag
+        // rows j ≤ ny/2, for kx ≤ nx/2: quadrant, row-major.
+        let mut rows = vec![0.0; half_y * half_x];
+        let mut z = vec![Complex::default(); nx];
+        let mut spectrum = vec![Complex::default(); nx];
+        let mut lags = [vec![0.0; half_x], vec![0.0; half_x]];
+        let mut j = 0;
+        while j < half_y {
+            let pair = (half_y - j).min(2);
+            for (p, lag) in lags.iter_mut().enumerate() {
+                lag.iter_mut().enumerate().for_each(|(i, c)| {
+                    *c = if p < pair { self.target(i, j + p) } else { 0.0 };
+                });
+            }
+            for (i, z) in z.iter_mut().enumerate() {
+                let mirror = i.min(nx - i);
+                *z = Complex::new(lags[0][mirror], lags[1][mirror]);
+            }
+            fft.forward_x(&mut z, &mut spectrum);
+            for (p, out) in rows[j * half_x..(j + pair) * half_x]
+                .chunks_exact_mut(half_x)
+                .enumerate()
+            {
+                for (o, z) in out.iter_mut().zip(&spectrum) {
+                    *o = if p == 0 { z.re } else { z.im };
+                }
+            }
+            j += pair;
+        }
+
+        // Column transforms of R along Y, two columns a transform, over the
+        // full even column R(kx, j) = R(kx, min(j, ny − j)).
+        const PAIRS: usize = 8;
+        let mut amplitude = vec![0.0; half_x * half_y];
+        let mut columns = vec![Complex::default(); PAIRS * ny];
+        let mut transformed = vec![Complex::default(); PAIRS * ny];
+        let mut k0 = 0;
+        while k0 < half_x {
+            let width = (half_x - k0).min(2 * PAIRS);
+            let pairs = width.div_ceil(2);
+            let block = &mut columns[..pairs * ny];
+            for jq in 0..half_y {
+                let src = &rows[jq * half_x + k0..jq * half_x + k0 + width];
+                for p in 0..pairs {
+                    let value =
+                        Complex::new(src[2 * p], src.get(2 * p + 1).copied().unwrap_or(0.0));
+                    block[p * ny + jq] = value;
+                    if jq > 0 {
+                        block[p * ny + ny - jq] = value;
+                    }
+                }
+            }
+            let out = &mut transformed[..pairs * ny];
+            fft.forward_y(block, out);
+            for (p, column) in out.chunks_exact(ny).enumerate() {
+                for q in 0..2.min(width - 2 * p) {
+                    let kx = k0 + 2 * p + q;
+                    let out = &mut amplitude[kx * half_y..(kx + 1) * half_y];
+                    for (a, s) in out.iter_mut().zip(column) {
+                        let s = if q == 0 { s.re } else { s.im };
+                        *a = s.max(0.0).sqrt();
+                    }
+                }
+            }
+            k0 += width;
+        }
+        amplitude
+    }
+}
+
+/// Plans, filter and work arrays of [`MovingAverage::generate_with`], kept
+/// from one surface to the next.
+///
+/// A fresh workspace holds nothing; each call fills it for the generator it
+/// is given and keeps that: the FFT plans and buffers while the grid's shape
+/// stays the same, the filter √S while every parameter but `rms` does. What
+/// it holds never changes a result: a surface is the same, bit for bit,
+/// whatever the workspace held before. It is `Send`, so each thread of a
+/// study can own one. It holds √S on a quadrant, (nx/2 + 1)(ny/2 + 1)
+/// values (4.2 MB at 4096 × 512), and a few rows and columns of work space.
+#[derive(Default)]
+pub struct MovingAverageWorkspace {
+    fft: Option<Fft2>,
+    /// The generator the filter was built for, and its √S (see
+    /// `MovingAverage::amplitude`).
+    filter: Option<(MovingAverage, Vec<f64>)>,
+}
+
+impl MovingAverageWorkspace {
+    /// An empty workspace.
+    #[must_use]
+    pub fn new() -> MovingAverageWorkspace {
+        MovingAverageWorkspace::default()
+    }
+
+    /// The plans for `generator`'s grid and its filter, reused or rebuilt.
+    fn prepare(&mut self, generator: &MovingAverage) -> (&mut Fft2, &[f64]) {
+        let shape = (generator.nx, generator.ny);
+        if self.fft.as_ref().map(Fft2::shape) != Some(shape) {
+            self.fft = None;
+        }
+        let fft = self.fft.get_or_insert_with(|| Fft2::new(shape.0, shape.1));
+        if !self
+            .filter
+            .as_ref()
+            .is_some_and(|(params, _)| params.same_filter(generator))
+        {
+            self.filter = None;
+        }
+        let (_, amplitude) = self
+            .filter
+            .get_or_insert_with(|| (*generator, generator.amplitude(fft)));
+        (fft, amplitude)
+    }
+}
+
+impl fmt::Debug for MovingAverageWorkspace {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("MovingAverageWorkspace")
+            .field("shape", &self.fft.as_ref().map(Fft2::shape))
+            .field("filter_for", &self.filter.as_ref().map(|(p, _)| p))
+            .finish()
+    }
+}
+
+/// nx · ny, or the error of a grid whose node count does not fit in usize.
+pub(crate) fn node_count(nx: usize, ny: usize) -> Result<usize, SurfaceError> {
+    nx.checked_mul(ny).ok_or(SurfaceError::InvalidCount {
+        field: "nx * ny",
+        value: usize::MAX,
+        expected: "a grid whose node count fits in usize".to_owned(),
+    })
 }
 
 /// The shared checks of the random generators.
@@ -163,22 +354,56 @@ pub(crate) fn validate_random(
     Ok(())
 }
 
-/// `n` independent N(0, 1) numbers of the ChaCha8 stream `seed`.
-pub(crate) fn white_noise(n: usize, seed: u64) -> Vec<f64> {
+/// The ChaCha8 stream `seed` of independent N(0, 1) numbers, as a row
+/// filler: each call writes the next numbers of the stream over a row.
+pub(crate) fn noise(seed: u64) -> impl FnMut(&mut [f64]) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..n).map(|_| StandardNormal.sample(&mut rng)).collect()
+    move |row: &mut [f64]| {
+        for x in row {
+            *x = StandardNormal.sample(&mut rng);
+        }
+    }
+}
+
+/// Lanes of the sums in [`normalise`]: eight interleaved partial sums, a
+/// fixed order (the same bits on every machine) whose lanes are
+/// independent, so that the compiler keeps four SSE2 registers busy instead
+/// of one chain of dependent adds (2 M adds a baseline surface, 4 cycles each).
+const LANES: usize = 8;
+
+/// The lanes' sum, pairwise.
+fn total(lanes: [f64; LANES]) -> f64 {
+    ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]))
+        + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]))
 }
 
 /// Removes the mean and rescales the heights to rms exactly `rms`.
 pub(crate) fn normalise(heights: &mut [f64], rms: f64) {
     let n = heights.len() as f64;
-    let mean = heights.iter().sum::<f64>() / n;
-    let mut sum_sq = 0.0;
-    for h in heights.iter_mut() {
-        *h -= mean;
-        sum_sq += *h * *h;
+    let mut sum = [0.0; LANES];
+    let mut chunks = heights.chunks_exact(LANES);
+    for c in &mut chunks {
+        for (s, h) in sum.iter_mut().zip(c) {
+            *s += h;
+        }
     }
-    let measured = (sum_sq / n).sqrt();
+    for (s, h) in sum.iter_mut().zip(chunks.remainder()) {
+        *s += h;
+    }
+    let mean = total(sum) / n;
+    let mut sum_sq = [0.0; LANES];
+    let mut chunks = heights.chunks_exact_mut(LANES);
+    for c in &mut chunks {
+        for (s, h) in sum_sq.iter_mut().zip(c) {
+            *h -= mean;
+            *s += *h * *h;
+        }
+    }
+    for (s, h) in sum_sq.iter_mut().zip(chunks.into_remainder()) {
+        *h -= mean;
+        *s += *h * *h;
+    }
+    let measured = (total(sum_sq) / n).sqrt();
     // A field of white noise filtered by a non-zero filter is non-zero with
     // probability one; a zero field (1 × 1 grid) stays zero rather than NaN.
     if measured > 0.0 {
@@ -216,6 +441,15 @@ mod tests {
     /// dependency update (rand_chacha, rand_core, rand_distr) changes them,
     /// every seeded surface changes: that must be noticed, said in the
     /// changelog, and these values updated on purpose, never silently.
+    /// `n` numbers of the stream `seed`, in rows of 3 (a row boundary must
+    /// not move the stream).
+    fn white_noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut v = vec![0.0; n];
+        let mut fill = noise(seed);
+        v.chunks_mut(3).for_each(&mut fill);
+        v
+    }
+
     #[test]
     fn white_noise_stream_is_pinned() {
         let got = white_noise(4, 2024);
@@ -230,6 +464,92 @@ mod tests {
                 0x3ff832a277591000
             ]
         );
+    }
+
+    /// The textbook construction, for comparison: the full lag grid, full
+    /// complex 2-D transforms (rustfft's scalar planner, row by row then
+    /// column by column), no symmetry used.
+    fn reference(g: &MovingAverage, seed: u64) -> Vec<f64> {
+        use rustfft::FftPlannerScalar;
+        let (nx, ny) = (g.nx, g.ny);
+        let mut planner = FftPlannerScalar::<f64>::new();
+        let fft2 = |grid: &mut Vec<Complex<f64>>, inverse: bool| {
+            let (fx, fy) = if inverse {
+                (planner.plan_fft_inverse(nx), planner.plan_fft_inverse(ny))
+            } else {
+                (planner.plan_fft_forward(nx), planner.plan_fft_forward(ny))
+            };
+            fx.process(grid);
+            let mut t: Vec<Complex<f64>> =
+                (0..nx * ny).map(|k| grid[(k % ny) * nx + k / ny]).collect();
+            fy.process(&mut t);
+            for (k, v) in t.iter().enumerate() {
+                grid[(k % ny) * nx + k / ny] = *v;
+            }
+        };
+        let mut fft2 = fft2;
+        let mut lags: Vec<Complex<f64>> = (0..nx * ny)
+            .map(|k| g.target(k % nx, k / nx).into())
+            .collect();
+        fft2(&mut lags, false);
+        let mut h: Vec<Complex<f64>> = white_noise(nx * ny, seed)
+            .into_iter()
+            .map(Into::into)
+            .collect();
+        fft2(&mut h, false);
+        for (x, s) in h.iter_mut().zip(&lags) {
+            *x *= s.re.max(0.0).sqrt();
+        }
+        fft2(&mut h, true);
+        let mut h: Vec<f64> = h.iter().map(|z| z.re).collect();
+        normalise(&mut h, g.rms);
+        h
+    }
+
+    #[test]
+    fn generate_matches_the_textbook_construction() {
+        for (nx, ny, lambda_star, acf) in [
+            (64, 64, 4.0, Acf::Exponential),
+            (33, 35, 2.0, Acf::Exponential),
+            (16, 32, 2.0, Acf::Exponential),
+            (7, 9, 0.5, Acf::Exponential),
+            (1, 8, 0.1, Acf::Exponential),
+            (8, 1, 0.1, Acf::Exponential),
+            (48, 40, 3.0, Acf::Gaussian),
+            (40, 17, 2.0, Acf::Gaussian),
+        ] {
+            let g = MovingAverage {
+                nx,
+                ny,
+                lambda_star,
+                acf,
+                ..MovingAverage::default()
+            };
+            let got = g.generate(5).unwrap();
+            let want = reference(&g, 5);
+            let worst = got
+                .heights()
+                .iter()
+                .zip(&want)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            // Exponential: S ≥ 0 well above rounding at every bin, so the two
+            // constructions differ by the rounding of their transforms,
+            // O(ε log N) relative: 1e-13 σ. Gaussian: S falls to rounding level
+            // at high wavenumbers, where the clipped √S of a value of order
+            // ε S(0) is itself of order √ε ≈ 1e-8 of the peak, and differs
+            // between any two roundings by as much; over the few such bins the
+            // heights differ by ≲ 1e-11 σ (observed 3e-13 σ).
+            let tolerance = match acf {
+                Acf::Exponential => 1e-13,
+                _ => 1e-11,
+            };
+            assert!(
+                worst < tolerance * g.rms,
+                "{nx}x{ny} {acf:?}: {:e} σ",
+                worst / g.rms
+            );
+        }
     }
 
     #[test]

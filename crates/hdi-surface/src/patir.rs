@@ -13,7 +13,8 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::fft2::Fft2;
-use crate::moving_average::{normalise, validate_random, white_noise};
+use crate::moving_average::{node_count, noise, normalise, validate_random};
+use crate::surface::{heights_in, storage_len};
 use crate::{Acf, Provenance, Surface, SurfaceError};
 
 /// Largest kernel side accepted: n² = 1024 unknowns, a dense Newton system of
@@ -234,28 +235,31 @@ impl PatirFilter {
     pub fn generate(&self, seed: u64) -> Result<Surface, SurfaceError> {
         let kernel = self.kernel()?;
         let (nx, ny, n) = (self.nx, self.ny, kernel.n);
+        let nodes = node_count(nx, ny)?;
         let mut fft = Fft2::new(nx, ny);
-        let mut grid = vec![0.0; nx * ny];
+        let mut grid = vec![0.0; nodes];
         for l in 0..n {
             grid[l * nx..l * nx + n].copy_from_slice(&kernel.coefficients[l * n..(l + 1) * n]);
         }
-        let mut transfer = fft.spectrum_vec();
-        fft.forward(&mut grid, &mut transfer);
-        let mut heights = white_noise(nx * ny, seed);
-        let mut spectrum = fft.spectrum_vec();
-        fft.forward(&mut heights, &mut spectrum);
+        // The kernel's transfer function â, kx-major: bin (kx, ky) at kx * ny + ky.
+        let mut transfer = Vec::with_capacity((nx / 2 + 1) * ny);
+        fft.visit_spectrum(&mut grid, |_, column| transfer.extend_from_slice(column));
+        drop(grid);
+        let mut storage = vec![0.0; storage_len(nx, ny)?];
+        let heights = heights_in(&mut storage, nx, ny);
         // h(i, j) = Σ a(k, l) η(i + k, j + l) is a correlation: ĥ = conj(â)·η̂.
-        for (x, a) in spectrum.iter_mut().zip(&transfer) {
-            *x *= a.conj();
-        }
-        fft.inverse(&mut spectrum, &mut heights);
-        normalise(&mut heights, self.rms);
-        Surface::with_provenance(
+        fft.filter(heights, noise(seed), |kx, column| {
+            for (x, a) in column.iter_mut().zip(&transfer[kx * ny..(kx + 1) * ny]) {
+                *x *= a.conj();
+            }
+        });
+        normalise(heights, self.rms);
+        Surface::from_nodes(
             nx,
             ny,
             self.dx,
             self.dy,
-            heights,
+            storage,
             Provenance::Patir {
                 params: *self,
                 seed,

@@ -97,12 +97,15 @@ impl Autocorrelation {
         let mean = mean(surface);
         let mut field: Vec<f64> = surface.heights().iter().map(|h| h - mean).collect();
         let mut fft = Fft2::new(nx, ny);
-        let mut spectrum = fft.spectrum_vec();
-        fft.forward(&mut field, &mut spectrum);
-        for x in &mut spectrum {
-            *x = (x.norm_sqr() / (n * n)).into();
-        }
-        fft.inverse(&mut spectrum, &mut field);
+        fft.filter(
+            &mut field,
+            |_| {},
+            |_, column| {
+                for x in column {
+                    *x = (x.norm_sqr() / (n * n)).into();
+                }
+            },
+        );
         Autocorrelation {
             nx,
             ny,
@@ -238,8 +241,6 @@ pub fn radial_psd(surface: &Surface) -> Vec<PsdBin> {
     let mean = mean(surface);
     let mut field: Vec<f64> = surface.heights().iter().map(|h| h - mean).collect();
     let mut fft = Fft2::new(nx, ny);
-    let mut spectrum = fft.spectrum_vec();
-    fft.forward(&mut field, &mut spectrum);
     let scale = surface.dx() * surface.dy() / (nx * ny) as f64;
     let dq = TAU / lx.min(ly);
     let q_max = (TAU * (nx / 2) as f64 / lx).hypot(TAU * (ny / 2) as f64 / ly);
@@ -247,11 +248,11 @@ pub fn radial_psd(surface: &Surface) -> Vec<PsdBin> {
     let mut sum_q = vec![0.0; bins];
     let mut sum_c = vec![0.0; bins];
     let mut counts = vec![0usize; bins];
-    for kx in 0..fft.half_columns() {
+    fft.visit_spectrum(&mut field, |kx, column| {
         // Columns 0 < kx < nx/2 stand for the mirrored mode (−kx, −ky) too.
         let weight = if kx == 0 || 2 * kx == nx { 1 } else { 2 };
         let qx = TAU * kx as f64 / lx;
-        for ky in 0..ny {
+        for (ky, x) in column.iter().enumerate() {
             if kx == 0 && ky == 0 {
                 continue;
             }
@@ -262,12 +263,12 @@ pub fn radial_psd(surface: &Surface) -> Vec<PsdBin> {
             };
             let q = qx.hypot(TAU * signed / ly);
             let b = ((q / dq).round() as usize).min(bins - 1);
-            let c = spectrum[kx * ny + ky].norm_sqr() * scale;
+            let c = x.norm_sqr() * scale;
             sum_q[b] += weight as f64 * q;
             sum_c[b] += weight as f64 * c;
             counts[b] += weight;
         }
-    }
+    });
     (0..bins)
         .filter(|&b| counts[b] > 0)
         .map(|b| PsdBin {
