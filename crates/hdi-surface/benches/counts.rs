@@ -5,6 +5,8 @@
 //! ```text
 //! valgrind --tool=callgrind --toggle-collect='*counts::generate_once*' \
 //!     target/release/deps/counts-<hash> generate
+//! valgrind --tool=callgrind --toggle-collect='*counts::generate_again*' \
+//!     target/release/deps/counts-<hash> generate-again
 //! valgrind --tool=callgrind --toggle-collect='*counts::sample_walk*' \
 //!     target/release/deps/counts-<hash> sample
 //! valgrind --tool=callgrind --toggle-collect='*counts::pads_*' \
@@ -17,7 +19,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use hdi_surface::{HeightField, MovingAverage, Sample, Surface};
+use hdi_surface::{HeightField, MovingAverage, MovingAverageWorkspace, Sample, Surface};
 
 /// Samples the walk takes: divide the instruction count by this.
 const SAMPLES: u32 = 1_000_000;
@@ -26,6 +28,16 @@ const SAMPLES: u32 = 1_000_000;
 #[inline(never)]
 fn generate_once(generator: &MovingAverage, seed: u64) -> Surface {
     generator.generate(seed).unwrap()
+}
+
+/// Another baseline surface from a workspace that made one already.
+#[inline(never)]
+fn generate_again(
+    generator: &MovingAverage,
+    seed: u64,
+    workspace: &mut MovingAverageWorkspace,
+) -> Surface {
+    generator.generate_with(seed, workspace).unwrap()
 }
 
 /// `SAMPLES` samples walking along X by 0.4 Δx as a pad does, in the first
@@ -94,6 +106,11 @@ fn main() {
     let mode = std::env::args().nth(1).unwrap_or_default();
     let generator = MovingAverage::default();
     match mode.as_str() {
+        "generate-again" => {
+            let mut workspace = MovingAverageWorkspace::new();
+            black_box(generator.generate_with(6, &mut workspace).unwrap());
+            black_box(generate_again(&generator, 7, &mut workspace));
+        }
         "pads" => {
             let surface = generator.generate(7).unwrap();
             black_box(pads_sample(&surface));
