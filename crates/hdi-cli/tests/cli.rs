@@ -247,7 +247,7 @@ fn bad_input_exits_2_naming_the_key() {
     std::fs::write(&cfg, "[surface]\nrms = 1e-9\nlambda_star = 0\n").unwrap();
     refused(
         &["surface", "--out", o, "--config", cfg.to_str().unwrap()],
-        &["run.toml:3", "surface.lambda_star", "> 0"],
+        &["run.toml:3", "surface.lambda_star", ">= 1"],
         &out,
     );
     // A height file that does not exist.

@@ -123,9 +123,9 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
                 field: "surface.path",
                 reason: "surface.kind = \"file\" needs the path of a .npy height grid",
             })?;
-            Ok(Disk::Grid(
-                Surface::read_npy(path, f.dx, f.dy)?.with_interpolation(f.interpolation),
-            ))
+            let grid = Surface::read_npy(path, f.dx, f.dy)?;
+            crate::limits::check_grid(path, &grid)?;
+            Ok(Disk::Grid(grid.with_interpolation(f.interpolation)))
         }
     }
 }

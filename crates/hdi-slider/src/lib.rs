@@ -54,11 +54,13 @@
 //!   Magn.: §II (eqs. 1–4), §IV (eq. 10), §V (the integration and initial state).
 //! - The project's `model.md`, which settles what the paper leaves open.
 
+mod budget;
 #[cfg(feature = "config")]
 pub mod config;
 mod disk;
 mod disk_stats;
 mod error;
+mod limits;
 mod modal;
 mod model;
 mod params;
@@ -67,17 +69,25 @@ mod run;
 mod statics;
 mod summary;
 
+pub use budget::{
+    BYTES_PER_SAMPLE, FALLBACK_MEMORY, GRID_BYTES_PER_NODE, MemoryBudget, MemoryEstimate,
+    MemoryPart, RANDOM_BYTES_PER_NODE, available_memory, run_memory, surface_memory,
+};
 pub use disk::{Disk, MAX_GRID_NODES, build_disk, disk_grid, grid_size, smooth_size};
 pub use disk_stats::{
     AcfRow, DiskStats, Grid, Measured, Target, disk_stats, report_lags, target_acf,
 };
-pub use error::SliderError;
+pub use error::{MAX_ECHO, SliderError, cut, format_bytes, format_float};
+pub use limits::{
+    MAX_FILLING_ANGLE, MAX_FRICTION, MAX_GRID_SLOPE, MAX_HEIGHT, MAX_HERTZ_RATIO, MAX_SLOPE,
+    MAX_SPEED, STEPS_PER_PERIOD, check_grid,
+};
 pub use modal::{Linearised, Mode, ModeKind};
 pub use model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
 pub use params::{
-    Acf, ContactModel, ContactParams, DiskParams, Interpolation, Locator, LubricantParams, Pad,
-    Params, Policy, RuptureCriterion, SliderParams, SolverParams, Start, SurfaceKind,
-    SurfaceParams, SuspensionParams, Tilt,
+    Acf, ContactModel, ContactParams, DEFAULT_MAX_SAMPLES, DEFAULT_MAX_STEPS, DiskParams,
+    Interpolation, Locator, LubricantParams, Pad, Params, Policy, RuptureCriterion, SliderParams,
+    SolverParams, Start, SurfaceKind, SurfaceParams, SuspensionParams, Tilt,
 };
 pub use report::{Column, PAD_COLUMNS, PadReport, RegimeFractions, RunReport, STATE_COLUMNS};
 pub use run::{Observer, Run, Simulation, initial_state, simulate};

@@ -480,8 +480,13 @@ impl<'a> Runner<'a> {
         let mut win = Window::new(settle, t_end);
         let mut traj = Trajectory::default();
         let n_out = (t_end / dt_out).floor() as usize + 1;
+        let no_memory = |e: std::collections::TryReserveError| SliderError::OutOfMemory {
+            what: "the trajectory",
+            bytes: (n_out as u64).saturating_mul(crate::budget::BYTES_PER_SAMPLE),
+            reason: e.to_string(),
+        };
         for c in [&mut traj.t, &mut traj.z, &mut traj.pitch, &mut traj.roll] {
-            c.reserve(n_out);
+            c.try_reserve_exact(n_out).map_err(no_memory)?;
         }
         for i in 0..3 {
             for c in [
@@ -490,9 +495,9 @@ impl<'a> Runner<'a> {
                 &mut traj.force_z[i],
                 &mut traj.pressure[i],
             ] {
-                c.reserve(n_out);
+                c.try_reserve_exact(n_out).map_err(no_memory)?;
             }
-            traj.regime[i].reserve(n_out);
+            traj.regime[i].try_reserve_exact(n_out).map_err(no_memory)?;
         }
         let mut regime_changes = Vec::new();
         self.sample(&mut traj, 0.0, &y0);
@@ -511,6 +516,13 @@ impl<'a> Runner<'a> {
             let remaining = t_end - t0;
             if remaining <= 1e-12 * t_end {
                 break;
+            }
+            if stepper.stats().steps >= v.max_steps {
+                return Err(SliderError::StepBudget {
+                    t: t0,
+                    duration: t_end,
+                    max_steps: v.max_steps,
+                });
             }
             let mut h = if adaptive {
                 v.max_step

@@ -4,6 +4,7 @@ use std::fmt;
 use std::path::PathBuf;
 
 use crate::SliderError;
+use crate::error::cut;
 
 /// Where a key's value came from: a line of a config file or a `--set` argument.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -22,8 +23,8 @@ pub enum Origin {
 impl fmt::Display for Origin {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Origin::File { path, line } => write!(f, "{}:{line}", path.display()),
-            Origin::Set(arg) => write!(f, "--set {arg}"),
+            Origin::File { path, line } => write!(f, "{}:{line}", cut(&path.display().to_string())),
+            Origin::Set(arg) => write!(f, "--set {}", cut(arg)),
         }
     }
 }
@@ -39,7 +40,7 @@ fn at(origin: &Option<Origin>) -> String {
 /// For a bad value the user did not give: where to change it.
 fn baseline_hint(origin: &Option<Origin>, e: &SliderError) -> &'static str {
     match (origin, e) {
-        (None, SliderError::InvalidParameter { .. }) => {
+        (None, SliderError::InvalidParameter { .. } | SliderError::InvalidCount { .. }) => {
             " (a baseline value that no longer fits: set it too, in the config or with --set)"
         }
         _ => "",
@@ -52,7 +53,7 @@ fn baseline_hint(origin: &Option<Origin>, e: &SliderError) -> &'static str {
 #[non_exhaustive]
 pub enum ConfigError {
     /// The config file cannot be read.
-    #[error("cannot read config file {}: {source}", path.display())]
+    #[error("cannot read config file {}: {source}", cut(&path.display().to_string()))]
     ReadConfig {
         /// The file.
         path: PathBuf,
@@ -61,7 +62,7 @@ pub enum ConfigError {
         source: std::io::Error,
     },
     /// The config file is not valid TOML.
-    #[error("{}:{line}: not valid TOML: {message}", path.display())]
+    #[error("{}:{line}: not valid TOML: {message}", cut(&path.display().to_string()))]
     Syntax {
         /// The file.
         path: PathBuf,
@@ -70,14 +71,16 @@ pub enum ConfigError {
         /// The parser's message, on one line.
         message: String,
     },
-    /// An override is not `KEY=VALUE`.
-    #[error("--set {arg}: expected KEY=VALUE, e.g. --set surface.rms=1.5e-9")]
+    /// An override is not one `KEY=VALUE` on one line.
+    #[error("--set {}: {reason}", cut(.arg))]
     SetSyntax {
         /// The argument as given.
         arg: String,
+        /// What is wrong with it and what is expected.
+        reason: &'static str,
     },
     /// A key that no parameter has.
-    #[error("{}unknown key {key}: expected {valid}", at(.origin))]
+    #[error("{}unknown key {}: expected {valid}", at(.origin), cut(.key))]
     UnknownKey {
         /// The dotted key as given.
         key: String,
@@ -87,7 +90,7 @@ pub enum ConfigError {
         valid: String,
     },
     /// A value of the wrong type for its key.
-    #[error("{}{key}: {message}", at(.origin))]
+    #[error("{}{}: {message}", at(.origin), cut(.key))]
     BadValue {
         /// The dotted key.
         key: String,

@@ -8,6 +8,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use crate::error::cut;
 use crate::{Params, SliderError, SurfaceKind};
 
 use super::error::{ConfigError, Origin};
@@ -86,7 +87,7 @@ pub fn load_over(
             return Err(ConfigError::BadValue {
                 key: "surface.path".to_owned(),
                 origin: origin_of("surface.path", &given),
-                message: format!("cannot read {}: {source}", p.display()),
+                message: format!("cannot read {}: {source}", cut(&p.display().to_string())),
             });
         }
     }
@@ -118,11 +119,23 @@ pub fn sets_between(base: &Params, params: &Params) -> Vec<String> {
     out
 }
 
-/// A parameter set as a TOML table.
+/// A parameter set as a TOML table. The seed is a TOML integer up to 2^63 − 1 and,
+/// past TOML's integers, a string of its digits (which the seed's deserializer reads).
 pub(crate) fn table_of(params: &Params) -> toml::Table {
-    // Every field is a number, a string, a bool, an array or a table of them, and the
-    // `Option`s that are `None` are left out: the serialisation cannot fail.
-    toml::Table::try_from(params).unwrap_or_default()
+    // Every other field is a number, a string, a bool, an array or a table of them, and
+    // the `Option`s that are `None` are left out: the serialisation cannot fail.
+    let mut p = params.clone();
+    p.surface.seed = 0;
+    let mut table = toml::Table::try_from(&p).unwrap_or_default();
+    if let Some(surface) = table.get_mut("surface").and_then(toml::Value::as_table_mut) {
+        let seed = params.surface.seed;
+        let value = i64::try_from(seed).map_or_else(
+            |_| toml::Value::String(seed.to_string()),
+            toml::Value::Integer,
+        );
+        surface.insert("seed".to_owned(), value);
+    }
+    table
 }
 
 /// The baseline as a TOML table.
@@ -147,14 +160,14 @@ fn merge(base: &toml::Table, given: &[Given]) -> Result<Params, ConfigError> {
                     return Err(ConfigError::BadValue {
                         key: g.dotted.clone(),
                         origin: Some(g.origin.clone()),
-                        message: one_line(e.message()),
+                        message: enum_message(base, g).unwrap_or_else(|| message(e.message())),
                     });
                 }
             }
             Err(ConfigError::BadValue {
                 key: "(config)".to_owned(),
                 origin: None,
-                message: one_line(all.message()),
+                message: message(all.message()),
             })
         }
     }
@@ -267,9 +280,19 @@ fn parse_path(key: &str) -> Option<Vec<Step>> {
 
 /// One `--set KEY=VALUE`: the value is read as a TOML value (`1e-9`, `true`,
 /// `"random"`), or taken as a bare string when it is not one (`random`, `adaptive`).
+/// An argument with a line break (or another control character) is refused: TOML
+/// would read what follows the break as more keys, or drop it.
 fn set_value(arg: &str) -> Result<Given, ConfigError> {
+    if arg.chars().any(char::is_control) {
+        return Err(ConfigError::SetSyntax {
+            arg: arg.to_owned(),
+            reason: "a line break or another control character in it: give each KEY=VALUE \
+                     its own --set, on one line",
+        });
+    }
     let bad = || ConfigError::SetSyntax {
         arg: arg.to_owned(),
+        reason: "expected KEY=VALUE, e.g. --set surface.rms=1.5e-9",
     };
     let (key, raw) = arg.split_once('=').ok_or_else(bad)?;
     let key = key.trim();
@@ -291,8 +314,10 @@ fn set_value(arg: &str) -> Result<Given, ConfigError> {
         });
     }
     check_known(&path, key, &origin)?;
+    // One value and nothing else: `v = 1, w = 2` is not a TOML table of one key.
     let value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
         .ok()
+        .filter(|t| t.len() == 1)
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| toml::Value::String(raw.to_owned()));
     Ok(Given {
@@ -318,7 +343,7 @@ fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, Con
     let syntax = |e: toml::de::Error| ConfigError::Syntax {
         path: path.to_owned(),
         line: e.span().map_or(1, |s| line_of(text, s.start)),
-        message: one_line(e.message()),
+        message: syntax_message(e.message()),
     };
     let table: toml::Table = toml::from_str(text).map_err(syntax)?;
     let lines = key_lines(text).map_err(syntax)?;
@@ -388,21 +413,110 @@ fn origin_of(field: &str, given: &[Given]) -> Option<Origin> {
         .map(|g| g.origin.clone())
 }
 
-/// A validation error, with where its field was given.
+/// A validation error, with where its field was given: for an error of several keys,
+/// where the last of them was given (a `--set` after the config, a later line).
 fn invalid(e: SliderError, given: &[Given]) -> ConfigError {
+    let latest = |fields: &[&str]| {
+        given
+            .iter()
+            .rev()
+            .find(|g| {
+                fields
+                    .iter()
+                    .any(|f| origin_of(f, std::slice::from_ref(g)).is_some())
+            })
+            .map(|g| g.origin.clone())
+    };
     let origin = match &e {
-        SliderError::InvalidParameter { field, .. } | SliderError::MissingField { field, .. } => {
-            origin_of(field, given)
-        }
+        SliderError::InvalidParameter { field, .. }
+        | SliderError::InvalidCount { field, .. }
+        | SliderError::MissingField { field, .. } => origin_of(field, given),
         SliderError::Geometry { .. } => origin_of("slider.pads", given),
+        SliderError::Conflict { fields, .. } => latest(fields),
+        SliderError::GridTooLarge { .. } => latest(&crate::limits::GRID_KEYS),
         _ => None,
     };
     ConfigError::Invalid { origin, source: e }
 }
 
+/// For a value that is not a string given to a key whose value is a word (an enum
+/// such as `solver.policy`), the message of that value as a word: serde's list of the
+/// words it takes, rather than "invalid type: unit variant".
+fn enum_message(base: &toml::Table, g: &Given) -> Option<String> {
+    let mut at = base.get(match g.path.first()? {
+        Step::Key(k) => k.as_str(),
+        Step::Index(_) => return None,
+    })?;
+    for step in &g.path[1..] {
+        at = match step {
+            Step::Key(k) => at.get(k.as_str())?,
+            Step::Index(i) => at.get(*i)?,
+        };
+    }
+    if !at.is_str() || g.value.is_str() {
+        return None;
+    }
+    let mut alone = base.clone();
+    let word = Given {
+        value: toml::Value::String(super::print::format_value(&g.value)),
+        ..g.clone()
+    };
+    put(&mut alone, &word).ok()?;
+    let e = toml::Value::Table(alone).try_into::<Params>().err()?;
+    Some(message(e.message()))
+}
+
 /// A message on one line.
 fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// A parser's message on one line, a long value in it cut (the message's end, which
+/// says what was expected, kept).
+fn message(s: &str) -> String {
+    const MAX: usize = 240;
+    let line = shortest_floats(&one_line(s));
+    let n = line.chars().count();
+    if n <= MAX {
+        return crate::error::escape_controls(&line);
+    }
+    let head: String = line.chars().take(MAX / 2).collect();
+    let tail: String = line.chars().skip(n - MAX / 2).collect();
+    crate::error::escape_controls(&format!("{head} … ({n} characters) … {tail}"))
+}
+
+/// serde's "floating point `1000…0.0`" (every digit of the float) in its shortest
+/// exact form, `1e300`.
+fn shortest_floats(s: &str) -> String {
+    const MARK: &str = "floating point `";
+    let mut out = String::new();
+    let mut rest = s;
+    while let Some(at) = rest.find(MARK) {
+        let start = at + MARK.len();
+        out.push_str(&rest[..start]);
+        rest = &rest[start..];
+        if let Some(end) = rest.find('`')
+            && let Ok(x) = rest[..end].parse::<f64>()
+        {
+            out.push_str(&crate::error::format_float(x));
+            rest = &rest[end..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A TOML syntax error on one line, with how to write a seed past TOML's integers.
+fn syntax_message(s: &str) -> String {
+    let m = message(s);
+    if m.contains("integer") || m.contains("number") || m.contains("too large") {
+        format!(
+            "{m} (TOML integers stop at 2^63 - 1: write a larger surface.seed as a string, \
+             seed = \"18446744073709551615\")"
+        )
+    } else {
+        m
+    }
 }
 
 #[cfg(test)]

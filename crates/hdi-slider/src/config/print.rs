@@ -8,28 +8,11 @@ use super::keys::{Key, SECTIONS, keys};
 use super::load::table_of;
 
 /// A float as TOML: plain decimals between 1e-3 and 1e6, exponent notation outside,
-/// always the shortest digits that read back to the same `f64`.
+/// always the shortest digits that read back to the same `f64`
+/// ([`crate::format_float`], which the error messages use too).
 #[must_use]
 pub fn format_float(x: f64) -> String {
-    if x == 0.0 {
-        return "0.0".to_owned();
-    }
-    if !x.is_finite() {
-        return if x.is_nan() {
-            "nan".to_owned()
-        } else if x > 0.0 {
-            "inf".to_owned()
-        } else {
-            "-inf".to_owned()
-        };
-    }
-    let a = x.abs();
-    if (1e-3..1e6).contains(&a) {
-        let s = format!("{x}");
-        if s.contains('.') { s } else { format!("{s}.0") }
-    } else {
-        format!("{x:e}")
-    }
+    crate::error::format_float(x)
 }
 
 /// A TOML value in the style of [`format_float`], inline.
