@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 use hdi::config::{self, params_toml};
-use hdi::slider::Params;
+use hdi::slider::{MemoryBudget, Params, available_memory};
 use hdi::study::Shard;
 
 use crate::error::CliError;
@@ -216,13 +216,67 @@ pub struct ParamsArgs {
     pub params: ParamArgs,
 }
 
+/// The memory budget of a command (flatten it into a command's arguments).
+#[derive(Debug, Clone, Args)]
+pub struct MemoryArgs {
+    /// Most memory the command may plan for, e.g. 4G, 512M or 1e9 (bytes; K, M, G, T
+    /// are powers of 1024). Default: the machine's available memory (MemAvailable, or
+    /// what a cgroup limit leaves; 4G when neither can be read). What would need more
+    /// (the disk grid with its work arrays, the trajectory) is refused before it starts.
+    #[arg(long, value_name = "BYTES", value_parser = parse_bytes)]
+    pub max_memory: Option<u64>,
+}
+
+impl MemoryArgs {
+    /// The budget: `--max-memory`, or the machine's available memory.
+    #[must_use]
+    pub fn budget(&self) -> MemoryBudget {
+        match self.max_memory {
+            Some(bytes) => MemoryBudget {
+                bytes,
+                source: "the budget --max-memory",
+            },
+            None => available_memory(),
+        }
+    }
+}
+
+/// A byte count: a number (`1e9`, `1500000`) with an optional unit K, M, G or T
+/// (powers of 1024; `KB`, `KiB` and lower case alike) or B.
+///
+/// # Errors
+/// What is wrong, for clap's message.
+pub fn parse_bytes(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    let split = t
+        .find(|c: char| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
+        .unwrap_or(t.len());
+    let (number, unit) = t.split_at(split);
+    let scale: f64 = match unit.to_ascii_lowercase().as_str() {
+        "" | "b" => 1.0,
+        "k" | "kb" | "kib" => 1024.0,
+        "m" | "mb" | "mib" => 1024.0 * 1024.0,
+        "g" | "gb" | "gib" => 1024.0 * 1024.0 * 1024.0,
+        "t" | "tb" | "tib" => 1024.0 * 1024.0 * 1024.0 * 1024.0,
+        _ => return Err("expected a size such as 4G, 512M or 1e9 (bytes)".to_owned()),
+    };
+    match number.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 && v * scale < u64::MAX as f64 => Ok((v * scale) as u64),
+        _ => Err("expected a size such as 4G, 512M or 1e9 (bytes)".to_owned()),
+    }
+}
+
 /// Arguments of `hdi simulate`.
 #[derive(Debug, Clone, Args)]
 pub struct SimulateArgs {
     /// The parameters.
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Output directory (created if missing; files in it are replaced whole).
+    /// The memory budget.
+    #[command(flatten)]
+    pub memory: MemoryArgs,
+    /// Output directory (created with its parents if missing). The three files appear
+    /// together when the run is done, or not at all; others in it are left alone.
     #[arg(short, long, value_name = "DIR")]
     pub out: PathBuf,
     /// No progress bar.
@@ -236,7 +290,11 @@ pub struct SurfaceArgs {
     /// The parameters.
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Output directory (created if missing; files in it are replaced whole).
+    /// The memory budget.
+    #[command(flatten)]
+    pub memory: MemoryArgs,
+    /// Output directory (created with its parents if missing). The three files appear
+    /// together, or not at all; others in it are left alone.
     #[arg(short, long, value_name = "DIR")]
     pub out: PathBuf,
 }
@@ -256,7 +314,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         }
         Command::Simulate(a) => {
             let p = a.params.load()?;
-            let (_, s) = crate::simulate::simulate(&p, &a.out, a.quiet)?;
+            let (_, s, _) = crate::simulate::simulate(&p, &a.out, a.quiet, &a.memory.budget())?;
             if !a.quiet {
                 eprintln!(
                     "z1max = {:.4} nm, max contact pressure = {:.1} MPa, {} steps, {:.1} s; wrote {}",
@@ -271,7 +329,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         }
         Command::Surface(a) => {
             let p = a.params.load()?;
-            let s = crate::surface::surface(&p, &a.out)?;
+            let s = crate::surface::surface(&p, &a.out, &a.memory.budget())?;
             if let Some(note) = &s.note {
                 eprintln!("note: {note}");
             }
@@ -333,5 +391,22 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 Ok(())
             }
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_read_in_bytes_and_powers_of_1024() {
+        assert_eq!(parse_bytes("1e9"), Ok(1_000_000_000));
+        assert_eq!(parse_bytes("512M"), Ok(512 << 20));
+        assert_eq!(parse_bytes("4GiB"), Ok(4 << 30));
+        assert_eq!(parse_bytes("1.5k"), Ok(1536));
+        assert_eq!(parse_bytes(" 7 "), Ok(7));
+        for bad in ["", "-1", "nan", "inf", "4X", "G", "1e30T"] {
+            assert!(parse_bytes(bad).is_err(), "{bad}");
+        }
     }
 }

@@ -1,9 +1,10 @@
-//! The one error type of the binary, and the exit code of each kind.
+//! The one error type of the binary, the exit code of each kind, and the one line a
+//! message is printed on.
 
 use std::path::PathBuf;
 
 use hdi::config::ConfigError;
-use hdi::slider::SliderError;
+use hdi::slider::{SliderError, cut};
 use hdi::study::StudyError;
 
 /// What can stop a command. [`CliError::exit_code`] says how the process ends.
@@ -15,7 +16,7 @@ pub enum CliError {
     #[error(transparent)]
     Config(#[from] ConfigError),
     /// The output directory cannot be created or written.
-    #[error("cannot write to output directory {}: {source}", path.display())]
+    #[error("cannot write to output directory {}: {source}", cut(&path.display().to_string()))]
     OutDir {
         /// The directory.
         path: PathBuf,
@@ -24,7 +25,7 @@ pub enum CliError {
         source: std::io::Error,
     },
     /// An output file cannot be written.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}: {source}", cut(&path.display().to_string()))]
     Write {
         /// The file.
         path: PathBuf,
@@ -33,14 +34,14 @@ pub enum CliError {
         source: std::io::Error,
     },
     /// A plot cannot be drawn.
-    #[error("cannot draw {}: {message}", path.display())]
+    #[error("cannot draw {}: {message}", cut(&path.display().to_string()))]
     Plot {
         /// The file.
         path: PathBuf,
         /// The backend's message.
         message: String,
     },
-    /// The run failed (chattering, a non-finite state, a surface that cannot be built).
+    /// The run failed on valid input (chattering, a non-finite state).
     #[error("the run failed: {0}")]
     Run(#[source] SliderError),
     /// A study's design, shard or records are bad, or its outputs cannot be written.
@@ -57,8 +58,20 @@ impl CliError {
         })
     }
 
-    /// The process exit code: 2 for bad input (config, keys, values, files, the output
-    /// directory), 1 for a failure of the run itself or of writing its results.
+    /// An error of the model: bad input (exit 2) when it is one
+    /// ([`SliderError::is_input`]: a parameter, a height file, a budget), a failure of
+    /// the run on valid input (exit 1) otherwise.
+    pub fn model(source: SliderError) -> CliError {
+        if source.is_input() {
+            CliError::invalid(source)
+        } else {
+            CliError::Run(source)
+        }
+    }
+
+    /// The process exit code: 2 for bad input (config, keys, values, files, budgets,
+    /// the output directory), 1 for a failure of the run itself or of writing its
+    /// results.
     #[must_use]
     pub fn exit_code(&self) -> u8 {
         match self {
@@ -72,5 +85,49 @@ impl CliError {
             },
             CliError::Write { .. } | CliError::Plot { .. } | CliError::Run(_) => 1,
         }
+    }
+}
+
+/// The longest message printed \[characters\].
+const MAX_MESSAGE: usize = 2000;
+
+/// A message on one line: line breaks and other control characters escaped, every
+/// word longer than a value may be echoed cut ([`cut`]), and the whole cut in its
+/// middle past [`MAX_MESSAGE`] characters. The last guard of the one-line rule,
+/// whatever a library's message holds.
+#[must_use]
+pub fn one_line(message: &str) -> String {
+    let words: Vec<String> = message
+        .split(' ')
+        .map(|w| {
+            if w.chars().count() > hdi::slider::MAX_ECHO || w.contains(char::is_control) {
+                cut(w)
+            } else {
+                w.to_owned()
+            }
+        })
+        .collect();
+    let line = words.join(" ");
+    let n = line.chars().count();
+    if n <= MAX_MESSAGE {
+        return line;
+    }
+    let head: String = line.chars().take(MAX_MESSAGE / 2).collect();
+    let tail: String = line.chars().skip(n - MAX_MESSAGE / 2).collect();
+    format!("{head} … ({n} characters) … {tail}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_are_one_short_line() {
+        let long = "a".repeat(50_000_000);
+        let m = one_line(&format!("cannot read {long}: no such file\nsecond line"));
+        assert!(!m.contains('\n') && m.chars().count() < 300, "{}", m.len());
+        assert!(m.starts_with("cannot read aaaa") && m.contains("(50000001 characters)"));
+        assert!(m.ends_with("file\\nsecond line"), "{m}");
+        assert_eq!(one_line("short and sweet"), "short and sweet");
     }
 }

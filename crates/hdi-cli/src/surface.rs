@@ -2,44 +2,44 @@
 
 use std::path::Path;
 
-use hdi::slider::{DiskStats, Params, SurfaceKind, disk_grid, disk_stats, report_lags, target_acf};
+use hdi::slider::{
+    DiskStats, MemoryBudget, Params, SurfaceKind, disk_grid, disk_stats, report_lags,
+    surface_memory, target_acf,
+};
 
-use crate::atomic::{prepare_dir, temp_in, write_atomic};
+use crate::atomic::OutputSet;
 use crate::error::CliError;
 use crate::plot::{SurfacePlot, surface_svg};
-use crate::simulate::setup_error;
 
-/// Builds the disk of `params` and writes `surface.npy`, `surface_stats.json` and `surface.svg` into `out` (created if
-/// missing). Returns the statistics written.
+/// What to change when a surface does not fit in memory.
+const MEMORY_HINT: &str = "give a smaller surface.nx and surface.ny, shorten \
+    solver.duration or lower disk.velocity (which size the grid), or raise --max-memory";
+
+/// Builds the disk of `params` and writes `surface.npy`, `surface_stats.json` and
+/// `surface.svg` into `out` (created with its parents if missing), as a set: they
+/// appear together, or not at all. Before any work, the grid's memory is checked
+/// against `memory` and the output directory for writing. Returns the statistics
+/// written.
 ///
 /// # Errors
-/// [`CliError::OutDir`] if `out` cannot be written, [`CliError::Config`] for a height
-/// file that cannot be read, [`CliError::Run`] if generation fails, [`CliError::Write`]
-/// or [`CliError::Plot`] if an output cannot be written.
-pub fn surface(params: &Params, out: &Path) -> Result<DiskStats, CliError> {
-    prepare_dir(out)?;
-    let (grid, note) = disk_grid(params).map_err(|e| setup_error(params, e))?;
+/// [`CliError::Config`] for a grid past the memory budget or a height file that cannot
+/// be read, [`CliError::OutDir`] if `out` cannot be written, [`CliError::Run`] if
+/// generation fails, [`CliError::Write`] or [`CliError::Plot`] if an output cannot be
+/// written.
+pub fn surface(params: &Params, out: &Path, memory: &MemoryBudget) -> Result<DiskStats, CliError> {
+    surface_memory(params)
+        .and_then(|m| m.check(memory.bytes, memory.source, MEMORY_HINT))
+        .map_err(CliError::model)?;
+    let mut set = OutputSet::new(out)?;
+    let (grid, note) = disk_grid(params).map_err(CliError::model)?;
     let stats = disk_stats(params, &grid, note);
 
-    let npy = out.join("surface.npy");
-    // The library writes the file itself; write it next to the target and rename, so
-    // that a failure leaves no half-written surface.npy.
-    let tmp = temp_in(out).map_err(|source| CliError::Write {
-        path: npy.clone(),
-        source,
-    })?;
-    grid.write_npy(tmp.path()).map_err(|e| CliError::Write {
-        path: npy.clone(),
-        source: std::io::Error::other(e.to_string()),
-    })?;
-    tmp.persist(&npy).map_err(|e| CliError::Write {
-        path: npy.clone(),
-        source: e.error,
-    })?;
-
-    write_atomic(&out.join("surface_stats.json"), |w| {
-        serde_json::to_writer_pretty(&mut *w, &stats)?;
-        w.write_all(b"\n")
+    // The library writes the file itself, into the set's staging folder.
+    set.write_path("surface.npy", |p| {
+        grid.write_npy(p).map_err(|e| CliError::Write {
+            path: out.join("surface.npy"),
+            source: std::io::Error::other(e.to_string()),
+        })
     })?;
 
     let f = &params.surface;
@@ -91,11 +91,15 @@ pub fn surface(params: &Params, out: &Path) -> Result<DiskStats, CliError> {
         SurfaceKind::Sinusoidal => (3.0 * lambda_cells).ceil() as usize,
         _ => (10.0 * lambda_cells).ceil() as usize,
     };
-    let svg_path = out.join("surface.svg");
     let svg = surface_svg(&plot, window.max(64)).map_err(|message| CliError::Plot {
-        path: svg_path.clone(),
+        path: out.join("surface.svg"),
         message,
     })?;
-    write_atomic(&svg_path, |w| w.write_all(svg.as_bytes()))?;
+    set.write("surface.svg", |w| w.write_all(svg.as_bytes()))?;
+    set.write("surface_stats.json", |w| {
+        serde_json::to_writer_pretty(&mut *w, &stats)?;
+        w.write_all(b"\n")
+    })?;
+    set.commit()?;
     Ok(stats)
 }

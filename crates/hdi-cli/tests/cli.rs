@@ -179,7 +179,7 @@ fn set_changes_what_the_summary_says() {
 }
 
 /// Runs `args`, expects exit code 2 and a one-line message containing every `needle`,
-/// and nothing written to `out`.
+/// and nothing written to `out`, not even an empty folder.
 fn refused(args: &[&str], needles: &[&str], out: &Path) {
     let o = hdi(args);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
@@ -188,7 +188,7 @@ fn refused(args: &[&str], needles: &[&str], out: &Path) {
     for n in needles {
         assert!(e.contains(n), "{args:?}: {e:?} does not name {n:?}");
     }
-    assert!(!out.exists() || std::fs::read_dir(out).unwrap().next().is_none());
+    assert!(!out.exists(), "{args:?} left {}", out.display());
 }
 
 #[test]

@@ -95,9 +95,57 @@ pub(crate) fn legend<DB: plotters::prelude::DrawingBackend>(
     Ok(())
 }
 
+/// Largest magnitude of an axis end: past it plotters' tick search overflows.
+const MAX_AXIS: f64 = 1e100;
+
+/// A range plotters can tick: finite, ordered, within ±[`MAX_AXIS`], and wider than
+/// a millionth of its magnitude (plotters' tick search loops forever on a range that
+/// is not finite, or one narrower than the rounding of its ends).
+pub(crate) fn axis(lo: f64, hi: f64) -> std::ops::Range<f64> {
+    let (lo, hi) = match (lo.is_finite(), hi.is_finite()) {
+        (true, true) => (lo.min(hi), lo.max(hi)),
+        (true, false) => (lo, lo),
+        (false, true) => (hi, hi),
+        (false, false) => (-1.0, 1.0),
+    };
+    let (lo, hi) = (lo.clamp(-MAX_AXIS, MAX_AXIS), hi.clamp(-MAX_AXIS, MAX_AXIS));
+    let half = 0.5 * (lo.abs().max(hi.abs()) * 1e-6).max(1e-9);
+    if hi - lo < 2.0 * half {
+        let mid = 0.5 * (lo + hi);
+        (mid - half)..(mid + half)
+    } else {
+        lo..hi
+    }
+}
+
 /// A tick label without a useless trailing `.0`: `100`, `2.5`, `-0.25`.
 pub(crate) fn tick(v: &f64) -> String {
     let r = (v * 1e6).round() / 1e6;
     let s = format!("{r}");
     if r == 0.0 { "0".to_owned() } else { s }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_are_finite_ordered_and_wide_enough() {
+        assert_eq!(axis(0.0, 1.0), 0.0..1.0);
+        assert_eq!(axis(2.0, 1.0), 1.0..2.0);
+        for (lo, hi) in [
+            (f64::INFINITY, f64::INFINITY),
+            (f64::NAN, 1.0),
+            (-1e300, 1e300),
+            (1e9, 1e9 + 1e-9),
+            (0.0, 0.0),
+        ] {
+            let r = axis(lo, hi);
+            assert!(
+                r.start.is_finite() && r.end.is_finite() && r.start < r.end,
+                "{r:?}"
+            );
+            assert!(r.end - r.start >= 1e-6 * r.start.abs().max(r.end.abs()).min(1e100) * 0.99);
+        }
+    }
 }

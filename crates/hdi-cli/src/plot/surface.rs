@@ -5,7 +5,7 @@ use hdi::surface::Surface;
 use hdi::surface::stats::Autocorrelation;
 use plotters::prelude::*;
 
-use super::{FONT, Mark, legend, text, tick};
+use super::{FONT, Mark, axis, legend, text, tick};
 
 /// What the surface plot shows.
 #[derive(Clone)]
@@ -95,6 +95,8 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
         lo -= 0.5;
         hi += 0.5;
     }
+    let range = axis(lo, hi);
+    let (lo, hi) = (range.start, range.end);
     let level = |v: f64| {
         (((v - lo) / (hi - lo)) * LEVELS as f64)
             .floor()
@@ -129,7 +131,7 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(56)
-            .build_cartesian_2d(0.0..lx, 0.0..ly)
+            .build_cartesian_2d(axis(0.0, lx), axis(0.0, ly))
             .map_err(text)?;
         chart
             .configure_mesh()
@@ -222,7 +224,7 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
             .margin_right(20)
             .x_label_area_size(40)
             .y_label_area_size(50)
-            .build_cartesian_2d(0.0..l_max, rho_lo..1.05)
+            .build_cartesian_2d(axis(0.0, l_max), axis(rho_lo, 1.05))
             .map_err(text)?;
         chart
             .configure_mesh()
@@ -244,7 +246,11 @@ pub fn surface_svg(plot: &SurfacePlot<'_>, window: usize) -> Result<String, Stri
         let blue = RGBColor(31, 119, 180);
         let orange = RGBColor(255, 127, 14);
         let measured = |along_x: bool| -> Vec<(f64, f64)> {
-            let n = (l_max / if along_x { dx_um } else { dy_um }).floor() as usize;
+            // The lags within l_max, up to half the period along that axis (beyond it
+            // the periodic ACF repeats itself).
+            let half = if along_x { s.nx() } else { s.ny() } / 2;
+            let n = ((l_max / if along_x { dx_um } else { dy_um }).floor())
+                .clamp(0.0, half.max(1) as f64) as usize;
             (0..=n)
                 .map(|k| {
                     if along_x {

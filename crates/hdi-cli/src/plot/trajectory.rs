@@ -4,7 +4,9 @@
 use hdi::slider::{Params, REGIMES, Run, regime_name};
 use plotters::prelude::*;
 
-use super::{FONT, LEGEND, Mark, WIDTH, legend, min_max, regime_bands, regime_color, text, tick};
+use super::{
+    FONT, LEGEND, Mark, WIDTH, axis, legend, min_max, regime_bands, regime_color, text, tick,
+};
 
 /// The SVG text of the trajectory plot of `run` (a run of `params`).
 ///
@@ -37,14 +39,16 @@ pub fn trajectory_svg(params: &Params, run: &Run) -> Result<String, String> {
                 hi = hi.max(*v);
             }
         }
-        if !lo.is_finite() || !hi.is_finite() {
+        let (lo, hi) = if !lo.is_finite() || !hi.is_finite() {
             (-1.0, 1.0)
         } else if lo >= hi {
             (lo - 1.0, hi + 1.0)
         } else {
             let pad = 0.08 * (hi - lo);
             (lo - pad, hi + pad)
-        }
+        };
+        let r = axis(lo, hi);
+        (r.start, r.end)
     };
 
     // The z1max marker, at the time the run found it (inside a step, between samples).
@@ -87,7 +91,7 @@ pub fn trajectory_svg(params: &Params, run: &Run) -> Result<String, String> {
             .margin_right(20)
             .x_label_area_size(36)
             .y_label_area_size(70)
-            .build_cartesian_2d(t0..t1, lo..hi)
+            .build_cartesian_2d(axis(t0, t1), lo..hi)
             .map_err(text)?;
         chart
             .configure_mesh()
@@ -137,7 +141,7 @@ pub fn trajectory_svg(params: &Params, run: &Run) -> Result<String, String> {
             .margin_right(20)
             .x_label_area_size(40)
             .y_label_area_size(70)
-            .build_cartesian_2d(t0..t1, lo..hi)
+            .build_cartesian_2d(axis(t0, t1), lo..hi)
             .map_err(text)?;
         let bands = regime_bands(&us, &traj.regime[0], t0, t1, columns);
         chart
