@@ -881,6 +881,15 @@ fn study_cases() -> Vec<Case> {
             &[],
         ),
         with_design(
+            "one level, three replicates",
+            design(
+                "levels = [1, 1.5]\nreplicates = 1",
+                "levels = [1]\nreplicates = 3",
+            ),
+            &[],
+        )
+        .known("fit_power_law panics on an empty matrix when every factor is constant (lead)"),
+        with_design(
             "bad model key",
             STUDY.replace("[surface]", "[surface]\nrmss = 1"),
             &[],
@@ -956,28 +965,40 @@ fn hostile_input_exits_0_or_2_in_time_with_one_line_and_no_partial_output() {
             (true, None) => {}
         }
     }
-    let count = |o: Outcome| results.iter().filter(|r| r.1 == o).count();
     println!(
         "\nfuzz: {} cases in {:.1} s on {workers} threads",
         results.len(),
         start.elapsed().as_secs_f64()
     );
     println!(
-        "| cases | successes | clean errors | panics | hangs | aborts | other exits | unclean messages | partial outputs |"
+        "| cases | tried | successes | clean errors | panics | hangs | aborts | other exits | \
+         unclean messages | unsaid | partial outputs |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
-    println!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        results.len(),
-        count(Outcome::Success),
-        count(Outcome::CleanError),
-        count(Outcome::Panic),
-        count(Outcome::Hang),
-        count(Outcome::Abort),
-        count(Outcome::OtherExit),
-        count(Outcome::Unclean),
-        count(Outcome::Partial)
-    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    let known_count = cases.iter().filter(|c| c.known.is_some()).count();
+    for (label, marked) in [
+        ("unmarked".to_owned(), false),
+        (format!("marked (the lead's, {known_count})"), true),
+    ] {
+        let rows: Vec<&(usize, Outcome, String)> = results
+            .iter()
+            .filter(|r| cases[r.0].known.is_some() == marked)
+            .collect();
+        let count = |o: Outcome| rows.iter().filter(|r| r.1 == o).count();
+        println!(
+            "| {label} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            rows.len(),
+            count(Outcome::Success),
+            count(Outcome::CleanError),
+            count(Outcome::Panic),
+            count(Outcome::Hang),
+            count(Outcome::Abort),
+            count(Outcome::OtherExit),
+            count(Outcome::Unclean),
+            count(Outcome::Unsaid),
+            count(Outcome::Partial)
+        );
+    }
     for (group, [n, good]) in &table {
         println!("  {group}: {good} of {n} good");
     }

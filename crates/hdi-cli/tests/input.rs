@@ -445,3 +445,42 @@ fn a_new_output_folder_appears_only_whole() {
         ["summary.json", "trajectory.csv", "trajectory.svg"]
     );
 }
+
+#[test]
+fn a_budget_refuses_a_run_until_it_is_raised_and_stops_one_that_passes_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    // 20 µs every 10 ns is 2001 samples: past a budget of 2000, within one of 2001.
+    let e = refused_within(
+        5,
+        &[
+            "simulate",
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            "solver.duration=2e-5",
+            "--set",
+            "solver.settle_time=1e-5",
+            "--set",
+            "solver.max_samples=2000",
+        ],
+        &["--set solver.max_samples=2000", "2001.0 samples", "raise"],
+    );
+    assert!(e.contains("solver.output_interval"), "{e}");
+    assert!(!out.exists());
+    let o = simulate(&out, &["--set", "solver.max_samples=2001"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+
+    // The adaptive policy takes at least 20 µs / 0.1 µs = 200 steps, which a budget of
+    // 300 lets start; this run takes more than 600, so the loop stops it at 300: bad
+    // input (the budget), and no output.
+    let stopped = dir.path().join("stopped");
+    let o = simulate(&stopped, &["--set", "solver.max_steps=300"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("the run took solver.max_steps = 300 steps by t = ") && e.lines().count() == 1,
+        "{e}"
+    );
+    assert!(!stopped.exists());
+}
