@@ -484,3 +484,28 @@ fn a_budget_refuses_a_run_until_it_is_raised_and_stops_one_that_passes_it() {
     );
     assert!(!stopped.exists());
 }
+
+#[test]
+fn every_run_of_every_committed_study_is_within_the_model_s_limits() {
+    // The ranges of issue 16 refuse what the model cannot run; the paper's studies
+    // (studies/*.toml, model.md §10's ranges) must all stay valid.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let design = hdi::study::Design::from_toml_str(&text).unwrap();
+        let params = hdi::config::load_except(Some(&path), &[], &["design"]).unwrap();
+        for spec in design.runs().unwrap() {
+            let p = hdi::study::run_params(&params, &spec);
+            if let Err(e) = p.validate() {
+                panic!("{}: run {}: {e}", path.display(), spec.index);
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 1000, "{checked} runs");
+}

@@ -70,9 +70,10 @@ pub const MAX_GRID_SLOPE: f64 = 1.0;
 /// [`SliderError::Conflict`] naming the keys involved.
 pub(crate) fn check(p: &Params) -> Result<(), SliderError> {
     slider(p)?;
-    bridge(p)?;
+    filling(p)?;
     let contacts = hertz(p)?;
     resolution(p, &contacts)?;
+    rupture(p)?;
     surface(p)
 }
 
@@ -116,8 +117,8 @@ fn slider(p: &Params) -> Result<(), SliderError> {
     Ok(())
 }
 
-/// The filling angle of the bridge; a rupture distance within the pad radius.
-fn bridge(p: &Params) -> Result<(), SliderError> {
+/// The filling angle of the bridge.
+fn filling(p: &Params) -> Result<(), SliderError> {
     let l = &p.lubricant;
     let r = p.contact.pad_radius;
     let phi0 = l
@@ -137,6 +138,16 @@ fn bridge(p: &Params) -> Result<(), SliderError> {
             ),
         ));
     }
+    Ok(())
+}
+
+/// A stretched bridge breaks within the pad radius of the film.
+fn rupture(p: &Params) -> Result<(), SliderError> {
+    let l = &p.lubricant;
+    let r = p.contact.pad_radius;
+    let phi0 = l
+        .filling_angle
+        .unwrap_or_else(|| Meniscus::default_filling_angle(l.thickness, r));
     let meniscus = Meniscus::new(r, l.surface_energy, l.contact_angle, l.thickness)
         .and_then(|m| m.with_filling_angle(phi0))?;
     let d_r = meniscus.rupture_distance(l.rupture);
@@ -146,17 +157,21 @@ fn bridge(p: &Params) -> Result<(), SliderError> {
                 "lubricant.contact_angle",
                 "lubricant.rupture",
                 "lubricant.filling_angle",
+                "lubricant.thickness",
+                "contact.pad_radius",
             ],
             format!(
-                "a stretched bridge would break only {} m off the film at \
-                 lubricant.contact_angle = {} rad (rupture \"{}\"), past contact.pad_radius: \
-                 choose another contact angle or lubricant.rupture = \"lian\"",
+                "a stretched bridge would break {} m off the film at lubricant.contact_angle \
+                 = {} rad (rupture \"{}\"), past contact.pad_radius = {} m, beyond the bridge \
+                 law of a meniscus under the pad: choose another contact angle or \
+                 lubricant.rupture = \"lian\"",
                 num(d_r),
                 num(l.contact_angle),
                 match l.rupture {
                     hdi_forces::RuptureCriterion::Neck => "neck",
                     hdi_forces::RuptureCriterion::Lian => "lian",
-                }
+                },
+                num(r)
             ),
         ));
     }
@@ -662,5 +677,54 @@ mod tests {
                 && e.contains("solver.step_contact"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_random_disk_is_refused_just_past_lambda_squared_over_r() {
+        // λ = λ* Δx = 20 µm, R = 5 mm: λ²/R = 80 nm binds before λ/100 = 200 nm.
+        let mut p = Params::paper_baseline();
+        let lambda = p.surface.lambda_star * p.surface.dx;
+        let bound = lambda * lambda / p.contact.pad_radius;
+        assert!(bound < MAX_SLOPE * lambda);
+        p.surface.rms = bound;
+        check(&p).unwrap();
+        p.surface.rms = bound.next_up();
+        let e = check(&p).unwrap_err();
+        let SliderError::Conflict { fields, reason } = &e else {
+            panic!("{e}")
+        };
+        assert_eq!(fields[0], "surface.rms");
+        assert!(reason.contains("λ²/R = 7.999999999999998e-8 m"), "{reason}");
+        // With λ* = 1000 (λ = 2 mm) the slope bound binds: λ/100 = 20 µm.
+        p.surface.lambda_star = 1000.0;
+        p.solver.duration = 1e-5;
+        p.surface.rms = MAX_SLOPE * (p.surface.lambda_star * p.surface.dx);
+        check(&p).unwrap();
+        p.surface.rms = p.surface.rms.next_up();
+        assert!(check(&p).unwrap_err().to_string().contains("λ/100"));
+    }
+
+    #[test]
+    fn a_pad_may_sit_on_the_slider_s_edge_and_not_past_it() {
+        let mut p = Params::paper_baseline();
+        p.slider.pads[0].x = -0.5 * p.slider.length;
+        check(&p).unwrap();
+        p.slider.pads[0].x = (-0.5 * p.slider.length).next_down();
+        let e = check(&p).unwrap_err().to_string();
+        assert!(
+            e.starts_with("slider.pads[0].x = ") && e.contains("slider.length"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_film_may_be_r_over_200_thick_and_not_more() {
+        // φ₀ = √(2h/R) ≤ 0.1 rad: h ≤ R/200 = 25 µm (to the rounding of the square root).
+        let mut p = Params::paper_baseline();
+        p.lubricant.thickness = 0.99 * p.contact.pad_radius / 200.0;
+        filling(&p).unwrap();
+        p.lubricant.thickness = 1.01 * p.contact.pad_radius / 200.0;
+        let e = filling(&p).unwrap_err().to_string();
+        assert!(e.contains("R/200 = 2.5e-5 m"), "{e}");
     }
 }
