@@ -33,7 +33,7 @@ use hdi::study::{
     paper_responses, simulate_run, slider_study,
 };
 
-use crate::atomic::write_atomic;
+use crate::atomic::OutputSet;
 use crate::cli::{Preset, with_preset};
 use crate::error::CliError;
 
@@ -330,9 +330,11 @@ fn write_record(out: &Path, search: &Search, records: &[Record]) -> Result<(), C
         }
         let _ = writeln!(csv, ",{:.3}", r.wall_time);
     }
-    write_atomic(&out.join("search.csv"), |w| w.write_all(csv.as_bytes()))?;
     let json = serde_json::to_string_pretty(&(search, records)).unwrap_or_default();
-    write_atomic(&out.join("search.json"), |w| w.write_all(json.as_bytes()))
+    let mut set = OutputSet::new(out)?;
+    set.write("search.csv", |w| w.write_all(csv.as_bytes()))?;
+    set.write("search.json", |w| w.write_all(json.as_bytes()))?;
+    set.commit().map(|_| ())
 }
 
 /// `best.toml`: the best candidate as a study config: the config's `[design]` (its
@@ -371,7 +373,9 @@ fn write_best(
             .map_or_else(|| value.to_owned(), |v| config::format_value(&v));
         let _ = writeln!(s, "{name} = {shown}");
     }
-    write_atomic(&out.join("best.toml"), |w| w.write_all(s.as_bytes()))
+    let mut set = OutputSet::new(out)?;
+    set.write("best.toml", |w| w.write_all(s.as_bytes()))?;
+    set.commit().map(|_| ())
 }
 
 /// A design as the `[design]` table of a study config, in display units.

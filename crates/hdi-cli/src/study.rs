@@ -16,6 +16,7 @@ use hdi::study::{
     simulate_run, slider_study,
 };
 
+use crate::atomic::OutputSet;
 use crate::cli::{Preset, with_preset};
 use crate::error::CliError;
 
@@ -207,6 +208,20 @@ pub fn load_skipping(path: &Path, sets: &[String], skip: &[&str]) -> Result<Stud
     let mut params = params;
     if design.shared_surface() {
         hdi::study::share_surface(&mut params, &runs);
+    }
+    // Every run's parameters are checked before any runs: a level the model cannot
+    // run (an rms of 1e300 m) is bad input, not a thousand failed runs.
+    for spec in &runs {
+        if let Err(e) = hdi::study::run_params(&params, spec).validate() {
+            return Err(CliError::Config(ConfigError::BadValue {
+                key: DESIGN_TABLE.to_owned(),
+                origin: Some(Origin::File {
+                    path: path.to_owned(),
+                    line: line_of_key(&text, DESIGN_TABLE, "kind").max(1),
+                }),
+                message: format!("run {} of the design: {e}", spec.index),
+            }));
+        }
     }
     Ok(StudyConfig {
         design,
@@ -489,15 +504,9 @@ fn outputs(
     stem: &str,
     out: &Path,
 ) -> Result<Vec<PathBuf>, CliError> {
-    let staging = tempfile::Builder::new()
-        .prefix(".hdi-outputs-")
-        .tempdir_in(out)
-        .map_err(|source| CliError::OutDir {
-            path: out.to_owned(),
-            source,
-        })?;
-    let stage = |name: &str| staging.path().join(name);
+    let mut set = OutputSet::new(out)?;
     let mut names: Vec<String> = Vec::new();
+    let mut stale: Vec<String> = Vec::new();
     // A one-factor design holds six factors constant: the regression drops them and
     // says so; a design with fewer usable runs than unknowns has no regression.
     let seed = design.map_or(0, Design::seed);
@@ -506,35 +515,36 @@ fn outputs(
     {
         Ok(mut table) => {
             table.design_runs = design_runs;
-            table
-                .write_json(&stage("regression.json"))
-                .map_err(CliError::Study)?;
-            table
-                .write_markdown(&stage("regression.md"))
-                .map_err(CliError::Study)?;
-            plot_coefficients(&stage("coefficients.svg"), &table).map_err(CliError::Study)?;
+            set.write("regression.json", |w| {
+                w.write_all(table.to_json().as_bytes())
+            })?;
+            set.write("regression.md", |w| {
+                w.write_all(table.to_markdown().as_bytes())
+            })?;
+            set.write_path("coefficients.svg", |p| {
+                plot_coefficients(p, &table).map_err(CliError::Study)
+            })?;
             names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
             let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
             if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
                 let analysis = Analysis::of(records, base, &Filter::default());
-                std::fs::write(stage("analysis.json"), analysis.to_json())
-                    .and_then(|()| std::fs::write(stage("analysis.md"), analysis.to_markdown()))
-                    .map_err(|source| CliError::Write {
-                        path: out.join("analysis.md"),
-                        source,
-                    })?;
+                set.write("analysis.json", |w| {
+                    w.write_all(analysis.to_json().as_bytes())
+                })?;
+                set.write("analysis.md", |w| {
+                    w.write_all(analysis.to_markdown().as_bytes())
+                })?;
                 let z = Response::Z1max.name();
                 let samples = hdi::study::samples(records, z, &Filter::default());
                 let fit = &table.z1max;
-                plot_partial_residuals(
-                    &stage("residuals.svg"),
-                    &format!(
-                        "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
-                        fit.n
-                    ),
-                    &partial_residuals(fit, &samples),
-                )
-                .map_err(CliError::Study)?;
+                let title = format!(
+                    "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
+                    fit.n
+                );
+                set.write_path("residuals.svg", |p| {
+                    plot_partial_residuals(p, &title, &partial_residuals(fit, &samples))
+                        .map_err(CliError::Study)
+                })?;
                 names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
             }
         }
@@ -561,41 +571,44 @@ fn outputs(
                 factor.description().to_lowercase(),
                 factor.symbol()
             );
-            match plot_one_factor(
-                &stage(&name),
-                records,
-                &OneFactorPlot {
-                    x: *factor,
-                    by: *by,
-                    response,
-                    title,
-                },
-            ) {
-                Ok(()) => names.push(name),
-                // Every run failed: nothing to draw, and no stale figure either.
+            let spec = OneFactorPlot {
+                x: *factor,
+                by: *by,
+                response,
+                title,
+            };
+            let mut skipped = None;
+            set.write_path(&name, |p| match plot_one_factor(p, records, &spec) {
+                // Every run failed: nothing to draw; an empty file stands in, removed below.
                 Err(StudyError::Plot { message, .. }) => {
-                    eprintln!("note: no {name}: {message}");
-                    let _ = std::fs::remove_file(out.join(&name));
+                    skipped = Some(message);
+                    std::fs::write(p, b"").map_err(|source| CliError::Write {
+                        path: p.to_owned(),
+                        source,
+                    })
                 }
-                Err(e) => return Err(CliError::Study(e)),
+                other => other.map_err(CliError::Study),
+            })?;
+            match skipped {
+                None => names.push(name),
+                Some(message) => {
+                    eprintln!("note: no {name}: {message}");
+                    stale.push(name);
+                }
             }
         }
     }
     // Everything is drawn: now move the set into place, and drop what it replaces
-    // without a new version.
-    let mut written = Vec::new();
-    for name in &names {
-        let target = out.join(name);
-        std::fs::rename(stage(name), &target).map_err(|source| CliError::Write {
-            path: target.clone(),
-            source,
-        })?;
-        written.push(target);
-    }
-    for name in REGRESSION_FILES {
-        if !names.iter().any(|n| n == name) {
-            let _ = std::fs::remove_file(out.join(name));
+    // without a new version (and the stand-ins of figures that could not be drawn).
+    set.commit()?;
+    for name in REGRESSION_FILES
+        .iter()
+        .map(|s| (*s).to_owned())
+        .chain(stale)
+    {
+        if !names.contains(&name) {
+            let _ = std::fs::remove_file(out.join(&name));
         }
     }
-    Ok(written)
+    Ok(names.iter().map(|n| out.join(n)).collect())
 }

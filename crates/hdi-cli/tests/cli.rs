@@ -179,7 +179,7 @@ fn set_changes_what_the_summary_says() {
 }
 
 /// Runs `args`, expects exit code 2 and a one-line message containing every `needle`,
-/// and nothing written to `out`.
+/// and nothing written to `out`, not even an empty folder.
 fn refused(args: &[&str], needles: &[&str], out: &Path) {
     let o = hdi(args);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
@@ -188,7 +188,7 @@ fn refused(args: &[&str], needles: &[&str], out: &Path) {
     for n in needles {
         assert!(e.contains(n), "{args:?}: {e:?} does not name {n:?}");
     }
-    assert!(!out.exists() || std::fs::read_dir(out).unwrap().next().is_none());
+    assert!(!out.exists(), "{args:?} left {}", out.display());
 }
 
 #[test]
@@ -247,7 +247,7 @@ fn bad_input_exits_2_naming_the_key() {
     std::fs::write(&cfg, "[surface]\nrms = 1e-9\nlambda_star = 0\n").unwrap();
     refused(
         &["surface", "--out", o, "--config", cfg.to_str().unwrap()],
-        &["run.toml:3", "surface.lambda_star", "> 0"],
+        &["run.toml:3", "surface.lambda_star", ">= 1"],
         &out,
     );
     // A height file that does not exist.

@@ -125,13 +125,17 @@ pub const LOCK_FILE: &str = ".hdi-study.lock";
 /// An exclusive lock on a study folder, held while the value lives: a second study
 /// (or merge) into the same folder is refused with the holder's pid.
 ///
-/// The lock is `flock`-style advisory locking of `.hdi-study.lock` (the operating
-/// system releases it when the process ends, however it ends); the file holds the
-/// holder's pid for the message. On network file systems that do not support such
-/// locks, the lock fails with an error rather than pretending.
+/// The lock is `flock`-style advisory locking (`File::try_lock`) of `.hdi-study.lock`,
+/// which holds the holder's pid for the message; the operating system releases it when
+/// the process ends, however it ends. A lock file rather than the directory itself,
+/// because network file systems lock only files opened for writing. The holder removes
+/// the file when it lets go (a folder with no study running has none), and a new holder
+/// checks, once locked, that the file it locked is still the one at the path (the
+/// usual protocol of lock files that are removed), so two processes never both hold it.
 #[derive(Debug)]
 pub struct FolderLock {
-    _file: File,
+    file: File,
+    path: PathBuf,
 }
 
 impl FolderLock {
@@ -143,34 +147,65 @@ impl FolderLock {
     pub fn acquire(dir: &Path) -> Result<FolderLock, StudyError> {
         std::fs::create_dir_all(dir).map_err(|e| StudyError::io(dir, e))?;
         let path = dir.join(LOCK_FILE);
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .map_err(|e| StudyError::io(&path, e))?;
-        match file.try_lock() {
-            Ok(()) => {}
-            Err(std::fs::TryLockError::WouldBlock) => {
-                let mut holder = String::new();
-                let _ = file.read_to_string(&mut holder);
-                return Err(StudyError::Locked {
-                    path: dir.to_path_buf(),
-                    holder: holder.trim().to_owned(),
-                });
+        loop {
+            let mut file = OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .open(&path)
+                .map_err(|e| StudyError::io(&path, e))?;
+            match file.try_lock() {
+                Ok(()) => {}
+                Err(std::fs::TryLockError::WouldBlock) => {
+                    let mut holder = String::new();
+                    let _ = file.read_to_string(&mut holder);
+                    return Err(StudyError::Locked {
+                        path: dir.to_path_buf(),
+                        holder: holder.trim().to_owned(),
+                    });
+                }
+                Err(std::fs::TryLockError::Error(e)) => return Err(StudyError::io(&path, e)),
             }
-            Err(std::fs::TryLockError::Error(e)) => return Err(StudyError::io(&path, e)),
+            if !same_file(&file, &path) {
+                // The holder we waited on removed it meanwhile: lock the new one.
+                continue;
+            }
+            let write_pid = |f: &mut File| -> std::io::Result<()> {
+                f.set_len(0)?;
+                f.rewind()?;
+                writeln!(f, "{}", std::process::id())?;
+                f.sync_all()
+            };
+            write_pid(&mut file).map_err(|e| StudyError::io(&path, e))?;
+            return Ok(FolderLock { file, path });
         }
-        let write_pid = |f: &mut File| -> std::io::Result<()> {
-            f.set_len(0)?;
-            f.rewind()?;
-            writeln!(f, "{}", std::process::id())?;
-            f.sync_all()
-        };
-        write_pid(&mut file).map_err(|e| StudyError::io(&path, e))?;
-        Ok(FolderLock { _file: file })
     }
+}
+
+impl Drop for FolderLock {
+    fn drop(&mut self) {
+        // Removed while still locked; the lock goes with the file handle.
+        let _ = std::fs::remove_file(&self.path);
+        let _ = self.file.unlock();
+    }
+}
+
+/// Whether the open `file` is the file now at `path`.
+#[cfg(unix)]
+fn same_file(file: &File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt as _;
+    match (file.metadata(), std::fs::metadata(path)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Whether the open `file` is the file now at `path` (without inode numbers: that the
+/// path still exists).
+#[cfg(not(unix))]
+fn same_file(_file: &File, path: &Path) -> bool {
+    path.exists()
 }
 
 /// A study folder: `study.json` (the [`Manifest`]), `runs.csv` (one row a finished

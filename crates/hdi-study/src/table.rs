@@ -93,16 +93,22 @@ impl TableOne {
         }
     }
 
-    /// Writes `regression.json` (pretty-printed serde JSON), atomically.
+    /// The text of `regression.json` (pretty-printed serde JSON, with a final newline).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        // A TableOne is numbers, strings and lists of them: serialisation cannot fail.
+        let mut text = serde_json::to_string_pretty(self).unwrap_or_default();
+        text.push('\n');
+        text
+    }
+
+    /// Writes `regression.json` ([`TableOne::to_json`]), atomically.
     ///
     /// # Errors
     ///
     /// [`StudyError::Io`] with the path.
     pub fn write_json(&self, path: &Path) -> Result<(), StudyError> {
-        let mut text = serde_json::to_string_pretty(self)
-            .map_err(|e| StudyError::io(path, std::io::Error::other(e)))?;
-        text.push('\n');
-        write_atomic(path, text.as_bytes())
+        write_atomic(path, self.to_json().as_bytes())
     }
 
     /// Writes `regression.md` ([`TableOne::to_markdown`]), atomically.
