@@ -100,7 +100,7 @@ fn started(p: &Params, disk: &Disk) -> (Tripad<'static>, State) {
 
 fn rhs_and_gill(c: &mut Criterion) {
     let (p, disk) = baseline();
-    let (sys, y0) = started(&p, &disk);
+    let (mut sys, y0) = started(&p, &disk);
     // A new time at every call (0.1 ns apart), so the pad kinematics are sampled anew:
     // the cost of a Runge–Kutta stage.
     let mut t = 0.0;
@@ -118,7 +118,7 @@ fn rhs_and_gill(c: &mut Criterion) {
     // A Gill step of the paper's contact step h = 1e-10 s from the start: four
     // right-hand sides (the first stage misses the cache, which holds the last stage).
     c.bench_function("gill_step tripad", |b| {
-        b.iter(|| hdi_ode::gill_step(&sys, black_box(0.0), black_box(&y0), 1e-10))
+        b.iter(|| hdi_ode::gill_step(&mut sys, black_box(0.0), black_box(&y0), 1e-10))
     });
 }
 
@@ -134,8 +134,8 @@ struct Walk {
 
 impl Walk {
     fn new(p: &Params, disk: &Disk, options: StepperOptions<6>, h: f64) -> Walk {
-        let (sys, y0) = started(p, disk);
-        let stepper = Stepper::new(&sys, 0.0, y0, options).unwrap();
+        let (mut sys, y0) = started(p, disk);
+        let stepper = Stepper::new(&mut sys, 0.0, y0, options).unwrap();
         Walk {
             sys,
             y0,
@@ -147,15 +147,15 @@ impl Walk {
 
     fn restart(&mut self) {
         self.sys.start(0.0, &self.y0);
-        self.stepper = Stepper::new(&self.sys, 0.0, self.y0, self.options).unwrap();
+        self.stepper = Stepper::new(&mut self.sys, 0.0, self.y0, self.options).unwrap();
     }
 
     fn step(&mut self) {
-        match self.stepper.step(&self.sys, self.h) {
+        match self.stepper.step(&mut self.sys, self.h) {
             Ok(StepOutcome::Event { t, .. }) => {
                 let y = *self.stepper.y();
                 self.sys.settle_regimes(t, &y);
-                self.stepper.refresh_events(&self.sys);
+                self.stepper.refresh_events(&mut self.sys);
             }
             Ok(StepOutcome::Advanced { .. }) => {}
             Err(_) => self.restart(),

@@ -31,7 +31,7 @@ struct Linear(A6);
 
 impl System<6> for Linear {
     #[inline]
-    fn rhs(&self, _t: f64, y: &SVector<f64, 6>) -> SVector<f64, 6> {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 6>) -> SVector<f64, 6> {
         let mut d = SVector::<f64, 6>::zeros();
         for i in 0..6 {
             let mut s = 0.0;
@@ -81,15 +81,15 @@ const H: f64 = 1e-3;
 const RUN: usize = 1_000_000;
 
 fn bench_step(c: &mut Criterion) {
-    let sys = Linear(chain());
+    let mut sys = Linear(chain());
     let y0 = SVector::<f64, 6>::from_column_slice(&Y0);
     c.bench_function("gill_step 6", |b| {
-        b.iter(|| gill_step(black_box(&sys), 0.0, black_box(&y0), black_box(H)))
+        b.iter(|| gill_step(black_box(&mut sys), 0.0, black_box(&y0), black_box(H)))
     });
     c.bench_function("gill_step_register 6", |b| {
         b.iter(|| {
             let (mut y, mut q) = (*black_box(&y0), SVector::<f64, 6>::zeros());
-            gill_step_register(black_box(&sys), 0.0, &mut y, &mut q, black_box(H));
+            gill_step_register(black_box(&mut sys), 0.0, &mut y, &mut q, black_box(H));
             (y, q)
         })
     });
@@ -102,7 +102,7 @@ fn bench_step(c: &mut Criterion) {
 fn bench_run(c: &mut Criterion) {
     let mut g = c.benchmark_group("run");
     g.sample_size(10);
-    let sys = Linear(chain());
+    let mut sys = Linear(chain());
     let y0 = SVector::<f64, 6>::from_column_slice(&Y0);
     for (name, form) in [
         ("stepper_butcher 1e6", GillForm::Butcher),
@@ -114,9 +114,9 @@ fn bench_run(c: &mut Criterion) {
                     form,
                     ..StepperOptions::default()
                 };
-                let mut s = Stepper::new(&sys, 0.0, y0, opts).unwrap();
+                let mut s = Stepper::new(&mut sys, 0.0, y0, opts).unwrap();
                 for _ in 0..RUN {
-                    s.step(black_box(&sys), black_box(H)).unwrap();
+                    s.step(black_box(&mut sys), black_box(H)).unwrap();
                 }
                 *s.y()
             })
@@ -126,7 +126,7 @@ fn bench_run(c: &mut Criterion) {
         b.iter(|| {
             let mut y = y0;
             for _ in 0..RUN {
-                y = gill_step(black_box(&sys), 0.0, &y, black_box(H));
+                y = gill_step(black_box(&mut sys), 0.0, &y, black_box(H));
             }
             y
         })

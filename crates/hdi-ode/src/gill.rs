@@ -46,16 +46,16 @@ pub const GILL_REG_C: [f64; 4] = [0.5, 1.0 - FRAC_1_SQRT_2, 1.0 + FRAC_1_SQRT_2,
 /// use nalgebra::SVector;
 /// struct Decay;
 /// impl System<1> for Decay {
-///     fn rhs(&self, _t: f64, y: &SVector<f64, 1>) -> SVector<f64, 1> { -y }
+///     fn rhs(&mut self, _t: f64, y: &SVector<f64, 1>) -> SVector<f64, 1> { -y }
 /// }
-/// let y = gill_step(&Decay, 0.0, &SVector::<f64, 1>::new(1.0), 0.1);
+/// let y = gill_step(&mut Decay, 0.0, &SVector::<f64, 1>::new(1.0), 0.1);
 /// // local error of a 4th-order step: about h^5/120 = 8e-8
 /// assert!((y[0] - (-0.1f64).exp()).abs() < 1e-7);
 /// ```
 #[inline]
 #[must_use]
 pub fn gill_step<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     t: f64,
     y: &SVector<f64, N>,
     h: f64,
@@ -69,7 +69,7 @@ pub fn gill_step<S: System<N>, const N: usize>(
 #[inline]
 #[must_use]
 pub fn gill_step_with_derivative<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     t: f64,
     y: &SVector<f64, N>,
     f0: &SVector<f64, N>,
@@ -93,7 +93,7 @@ pub fn gill_step_with_derivative<S: System<N>, const N: usize>(
 /// round-off.
 #[inline]
 pub fn gill_step_register<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     t: f64,
     y: &mut SVector<f64, N>,
     q: &mut SVector<f64, N>,
@@ -107,7 +107,7 @@ pub fn gill_step_register<S: System<N>, const N: usize>(
 /// right-hand-side evaluations.
 #[inline]
 pub fn gill_step_register_with_derivative<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     t: f64,
     y: &mut SVector<f64, N>,
     q: &mut SVector<f64, N>,
@@ -208,7 +208,7 @@ mod tests {
     struct Poly;
     impl System<1> for Poly {
         // y' = 4 t³: a quartic, which a 4th-order method integrates exactly.
-        fn rhs(&self, t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+        fn rhs(&mut self, t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
             SVector::<f64, 1>::new(4.0 * t * t * t)
         }
     }
@@ -217,11 +217,11 @@ mod tests {
     fn quartic_quadrature_is_exact_in_both_forms() {
         let (t, h): (f64, f64) = (0.3, 0.7);
         let exact = (t + h).powi(4) - t.powi(4);
-        let y = gill_step(&Poly, t, &SVector::zeros(), h);
+        let y = gill_step(&mut Poly, t, &SVector::zeros(), h);
         // exact up to the round-off of a handful of O(1) operations
         assert_relative_eq!(y[0], exact, max_relative = 8.0 * f64::EPSILON);
         let (mut yr, mut q) = (SVector::zeros(), SVector::zeros());
-        gill_step_register(&Poly, t, &mut yr, &mut q, h);
+        gill_step_register(&mut Poly, t, &mut yr, &mut q, h);
         assert_relative_eq!(yr[0], exact, max_relative = 8.0 * f64::EPSILON);
     }
 }

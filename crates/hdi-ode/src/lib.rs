@@ -32,17 +32,17 @@
 //!
 //! struct Fall;
 //! impl System<2> for Fall {
-//!     fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+//!     fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
 //!         SVector::<f64, 2>::new(y[1], -9.81)
 //!     }
 //!     fn event_count(&self) -> usize { 1 }
-//!     fn events(&self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) { g[0] = y[0]; }
+//!     fn events(&mut self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) { g[0] = y[0]; }
 //! }
 //!
 //! let h = 1e-2;
-//! let mut s = Stepper::new(&Fall, 0.0, SVector::<f64, 2>::new(1.0, 0.0), StepperOptions::default())?;
+//! let mut s = Stepper::new(&mut Fall, 0.0, SVector::<f64, 2>::new(1.0, 0.0), StepperOptions::default())?;
 //! let t_event = loop {
-//!     if let StepOutcome::Event { index: 0, t } = s.step(&Fall, h)? { break t; }
+//!     if let StepOutcome::Event { index: 0, t } = s.step(&mut Fall, h)? { break t; }
 //! };
 //! let exact = (2.0 / 9.81f64).sqrt();
 //! // lands past the crossing by at most event_time_tol·h = 1e-8 s (the fall

@@ -100,7 +100,7 @@ impl<const N: usize> Stepper<N> {
     /// for a non-finite `t0`; [`OdeError::NonFinite`] for a non-finite `y0`
     /// or event value at the start.
     pub fn new<S: System<N>>(
-        sys: &S,
+        sys: &mut S,
         t0: f64,
         y0: SVector<f64, N>,
         options: StepperOptions<N>,
@@ -222,7 +222,7 @@ impl<const N: usize> Stepper<N> {
     /// if not cached. The next step reuses it, so asking for it (for cubic
     /// Hermite output) costs nothing extra.
     #[inline]
-    pub fn derivative_or_eval<S: System<N>>(&mut self, sys: &S) -> &SVector<f64, N> {
+    pub fn derivative_or_eval<S: System<N>>(&mut self, sys: &mut S) -> &SVector<f64, N> {
         if !self.f_valid {
             self.f = sys.rhs(self.t, &self.y);
             self.stats.rhs_calls += 1;
@@ -237,7 +237,7 @@ impl<const N: usize> Stepper<N> {
     ///
     /// If the system's event count changed, nothing is evaluated and the next
     /// [`step`](Self::step) returns [`OdeError::EventCountChanged`].
-    pub fn refresh_events<S: System<N>>(&mut self, sys: &S) {
+    pub fn refresh_events<S: System<N>>(&mut self, sys: &mut S) {
         self.f_valid = false;
         if sys.event_count() == self.g.len() && !self.g.is_empty() {
             sys.events(self.t, &self.y, &mut self.g);
@@ -265,7 +265,7 @@ impl<const N: usize> Stepper<N> {
     /// the event is one too many for the guard (the stepper then stands on
     /// that event); [`OdeError::EventCountChanged`]. On any other error the
     /// stepper has not moved.
-    pub fn step<S: System<N>>(&mut self, sys: &S, h: f64) -> Result<StepOutcome, OdeError> {
+    pub fn step<S: System<N>>(&mut self, sys: &mut S, h: f64) -> Result<StepOutcome, OdeError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(OdeError::InvalidStep { h });
         }
@@ -323,7 +323,7 @@ impl<const N: usize> Stepper<N> {
     #[inline]
     fn fixed_step_without_events<S: System<N>>(
         &mut self,
-        sys: &S,
+        sys: &mut S,
         h: f64,
     ) -> Result<StepOutcome, OdeError> {
         let t1 = self.t + h;
@@ -354,7 +354,7 @@ impl<const N: usize> Stepper<N> {
     /// the earliest one, and commits.
     fn find_event<S: System<N>>(
         &mut self,
-        sys: &S,
+        sys: &mut S,
         start: &Start<N>,
         prop: Propagation,
         tau: f64,
@@ -418,7 +418,7 @@ impl<const N: usize> Stepper<N> {
     #[allow(clippy::too_many_arguments)]
     fn locate<S: System<N>>(
         &mut self,
-        sys: &S,
+        sys: &mut S,
         start: &Start<N>,
         prop: Propagation,
         tol: f64,
@@ -499,7 +499,7 @@ impl<const N: usize> Stepper<N> {
     /// Error-controlled trial: returns the accepted step and the two-half-step state.
     fn adaptive_trial<S: System<N>>(
         &mut self,
-        sys: &S,
+        sys: &mut S,
         a: &AdaptiveOptions<N>,
         start: &Start<N>,
         h_max: f64,
@@ -554,7 +554,7 @@ impl<const N: usize> Stepper<N> {
 
     fn eval_events<S: System<N>>(
         &mut self,
-        sys: &S,
+        sys: &mut S,
         t_start: f64,
         t: f64,
         y: &SVector<f64, N>,
@@ -630,7 +630,7 @@ fn secant_fraction(a: f64, b: f64) -> f64 {
 /// One Gill step from `start` over h (three rhs calls: f at the start is known).
 #[inline]
 fn single<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     form: GillForm,
     start: &Start<N>,
     h: f64,
@@ -653,7 +653,7 @@ fn single<S: System<N>, const N: usize>(
 /// Two Gill steps of h/2 from `start` (seven rhs calls).
 #[inline]
 fn doubled<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     form: GillForm,
     start: &Start<N>,
     h: f64,
@@ -669,7 +669,7 @@ fn doubled<S: System<N>, const N: usize>(
 
 #[inline]
 fn propagate<S: System<N>, const N: usize>(
-    sys: &S,
+    sys: &mut S,
     form: GillForm,
     prop: Propagation,
     start: &Start<N>,

@@ -15,17 +15,17 @@ fn adaptive(tol: f64) -> StepperOptions<2> {
 
 /// Runs `sys` to `t_end` with the step bound `h`, switching `on_event` at events.
 fn run<S: System<2>>(
-    sys: &S,
+    sys: &mut S,
     y0: SVector<f64, 2>,
     opts: StepperOptions<2>,
     h: f64,
     t_end: f64,
-    on_event: impl Fn(&Stepper<2>),
+    on_event: impl Fn(&mut S, &Stepper<2>),
 ) -> Stepper<2> {
     let mut s = Stepper::new(sys, 0.0, y0, opts).unwrap();
     while s.t() < t_end {
         if let StepOutcome::Event { .. } = s.step(sys, h.min(t_end - s.t())).unwrap() {
-            on_event(&s);
+            on_event(sys, &s);
             s.refresh_events(sys);
         }
     }
@@ -34,11 +34,12 @@ fn run<S: System<2>>(
 
 #[test]
 fn global_error_follows_the_tolerance_on_the_oscillator() {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     let t_end = 20.0;
     let mut last: Option<(f64, f64)> = None;
     for (i, tol) in [1e-5, 1e-7, 1e-9, 1e-11].into_iter().enumerate() {
-        let s = run(&sys, sys.exact(0.0), adaptive(tol), 1.0, t_end, |_| {});
+        let y0 = sys.exact(0.0);
+        let s = run(&mut sys, y0, adaptive(tol), 1.0, t_end, |_, _| {});
         let err = (s.y() - sys.exact(s.t())).amax();
         let st = s.stats();
         println!(
@@ -59,10 +60,10 @@ fn global_error_follows_the_tolerance_on_the_oscillator() {
             // uniform problem step doubling cannot win (11 rhs calls a step).
             let mut n_fixed = 64;
             let work_f = loop {
-                let mut f =
-                    Stepper::new(&sys, 0.0, sys.exact(0.0), StepperOptions::default()).unwrap();
+                let y0 = sys.exact(0.0);
+                let mut f = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
                 for _ in 0..n_fixed {
-                    f.step(&sys, t_end / n_fixed as f64).unwrap();
+                    f.step(&mut sys, t_end / n_fixed as f64).unwrap();
                 }
                 if (f.y() - sys.exact(f.t())).amax() <= err {
                     break f.stats().rhs_calls;
@@ -85,8 +86,8 @@ fn global_error_follows_the_tolerance_on_the_oscillator() {
 }
 
 /// The stepper lands on the spring's new side: switch the contact state to it.
-fn flip(sys: &Bounce, s: &Stepper<2>) {
-    sys.contact.set(s.events()[0] <= 0.0);
+fn flip(sys: &mut Bounce, s: &Stepper<2>) {
+    sys.contact = s.events()[0] <= 0.0;
 }
 
 #[test]
@@ -94,18 +95,16 @@ fn adaptive_work_is_far_below_fixed_steps_at_equal_error_on_the_bounce() {
     // The bounce is the paper's situation: long smooth flights (which any step
     // integrates exactly) and short stiff contacts that set a fixed step.
     let t_end = 1.0;
-    let sys = Bounce::baseline();
-    let a = run(&sys, sys.y0(), adaptive(1e-10), 1e-2, t_end, |s| {
-        flip(&sys, s)
-    });
+    let mut sys = Bounce::baseline();
+    let y0 = sys.y0();
+    let a = run(&mut sys, y0, adaptive(1e-10), 1e-2, t_end, flip);
     let err_a = (a.y() - sys.exact(a.t())).amax();
     let work_a = a.stats().rhs_calls;
     let mut h = 1e-4;
     let (err_f, work_f) = loop {
-        let sys = Bounce::baseline();
-        let f = run(&sys, sys.y0(), StepperOptions::default(), h, t_end, |s| {
-            flip(&sys, s)
-        });
+        let mut sys = Bounce::baseline();
+        let y0 = sys.y0();
+        let f = run(&mut sys, y0, StepperOptions::default(), h, t_end, flip);
         let err = (f.y() - sys.exact(f.t())).amax();
         if err <= err_a {
             break (err, f.stats().rhs_calls);
@@ -122,11 +121,12 @@ fn adaptive_work_is_far_below_fixed_steps_at_equal_error_on_the_bounce() {
 
 #[test]
 fn step_bound_is_respected_and_rejections_are_counted() {
-    let sys = Oscillator { omega: 1.0 };
-    let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), adaptive(1e-8)).unwrap();
+    let mut sys = Oscillator { omega: 1.0 };
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 0.0, y0, adaptive(1e-8)).unwrap();
     let mut t_prev = 0.0;
     for _ in 0..200 {
-        s.step(&sys, 0.05).unwrap();
+        s.step(&mut sys, 0.05).unwrap();
         // an upper bound: never longer than asked (1 ulp of t for the sum)
         assert!(s.t() - t_prev <= 0.05 * (1.0 + 1e-12));
         t_prev = s.t();
@@ -138,10 +138,11 @@ fn step_bound_is_respected_and_rejections_are_counted() {
 
 #[test]
 fn tight_tolerance_first_step_is_cut_until_accepted() {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     // h_init = ∞: the first trial is the caller's bound, 1 s, far too long at 1e-10
-    let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), adaptive(1e-10)).unwrap();
-    s.step(&sys, 1.0).unwrap();
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 0.0, y0, adaptive(1e-10)).unwrap();
+    s.step(&mut sys, 1.0).unwrap();
     assert!(s.stats().rejected >= 1);
     assert!(s.t() < 1.0);
     let next = s.h_next().unwrap();

@@ -8,23 +8,23 @@ use hdi_ode::{
     AdaptiveOptions, GillForm, Locator, Stats, StepControl, StepOutcome, Stepper, StepperOptions,
 };
 use nalgebra::SVector;
-use std::cell::Cell;
 
 /// Runs the bounce to `t_end` with step bound `h`, switching the contact
 /// state at each event; returns the event times, the final state and the work.
 fn run(opts: StepperOptions<2>, h: f64, t_end: f64) -> (Vec<f64>, f64, SVector<f64, 2>, Stats) {
-    let sys = Bounce::baseline();
-    let mut s = Stepper::new(&sys, 0.0, sys.y0(), opts).unwrap();
+    let mut sys = Bounce::baseline();
+    let y0 = sys.y0();
+    let mut s = Stepper::new(&mut sys, 0.0, y0, opts).unwrap();
     let mut events = Vec::new();
     while s.t() < t_end {
         let hs = h.min(t_end - s.t());
-        match s.step(&sys, hs).unwrap() {
+        match s.step(&mut sys, hs).unwrap() {
             StepOutcome::Advanced { .. } => {}
             StepOutcome::Event { index, t } => {
                 assert_eq!(index, 0);
                 // The stepper stops on the function's new side: switch to it.
-                sys.contact.set(s.events()[0] <= 0.0);
-                s.refresh_events(&sys);
+                sys.contact = s.events()[0] <= 0.0;
+                s.refresh_events(&mut sys);
                 events.push(t);
             }
         }
@@ -77,25 +77,26 @@ fn fourth_order_is_kept_across_many_events() {
     // The bilinear oscillator (ω₁ = 1, ω₂ = 3 rad/s) over 40 s: 19 events;
     // every half-arc is a sine, so the error is the accumulated phase error
     // of Gill's method, O(h⁴), as long as each event is located exactly.
-    let sys = Bilinear {
+    let mut sys = Bilinear {
         omega_up: 1.0,
         omega_down: 3.0,
-        down: Cell::new(false),
+        down: false,
     };
     let t_end = 40.0;
     for form in [GillForm::Butcher, GillForm::Register] {
         let errs: Vec<f64> = [0.02, 0.01, 0.005, 0.0025]
             .iter()
             .map(|&h| {
-                sys.down.set(false);
-                let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), fixed(Locator::Illinois, form))
-                    .unwrap();
+                sys.down = false;
+                let y0 = sys.exact(0.0);
+                let mut s =
+                    Stepper::new(&mut sys, 0.0, y0, fixed(Locator::Illinois, form)).unwrap();
                 let mut events = 0;
                 while s.t() < t_end {
                     let hs = f64::min(h, t_end - s.t());
-                    if let StepOutcome::Event { .. } = s.step(&sys, hs).unwrap() {
-                        sys.down.set(s.events()[0] <= 0.0);
-                        s.refresh_events(&sys);
+                    if let StepOutcome::Event { .. } = s.step(&mut sys, hs).unwrap() {
+                        sys.down = s.events()[0] <= 0.0;
+                        s.refresh_events(&mut sys);
                         events += 1;
                     }
                 }

@@ -10,27 +10,29 @@ use nalgebra::SVector;
 
 #[test]
 fn bad_steps_are_typed_errors() {
-    let sys = Oscillator { omega: 1.0 };
-    let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), StepperOptions::default()).unwrap();
+    let mut sys = Oscillator { omega: 1.0 };
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
     for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
         assert!(
-            matches!(s.step(&sys, h), Err(OdeError::InvalidStep { .. })),
+            matches!(s.step(&mut sys, h), Err(OdeError::InvalidStep { .. })),
             "h = {h}"
         );
     }
     // nothing moved
     assert_eq!(s.stats().steps, 0);
     // a step lost in the round-off of t
-    let mut s = Stepper::new(&sys, 1.0, sys.exact(0.0), StepperOptions::default()).unwrap();
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 1.0, y0, StepperOptions::default()).unwrap();
     assert!(matches!(
-        s.step(&sys, 1e-20),
+        s.step(&mut sys, 1e-20),
         Err(OdeError::StepTooSmall { .. })
     ));
 }
 
 #[test]
 fn bad_options_are_typed_errors_naming_the_field() {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     let y0 = sys.exact(0.0);
     let tol = |v: f64| StepperOptions::<2> {
         event_time_tol: v,
@@ -38,7 +40,7 @@ fn bad_options_are_typed_errors_naming_the_field() {
     };
     // the event tolerance is relative to the step, so it must be below 1
     for v in [0.0, -1e-6, 1.0, 2.0, f64::NAN] {
-        match Stepper::new(&sys, 0.0, y0, tol(v)) {
+        match Stepper::new(&mut sys, 0.0, y0, tol(v)) {
             Err(OdeError::InvalidTolerance { name, .. }) => assert_eq!(name, "event_time_tol"),
             other => panic!("{v}: {other:?}"),
         }
@@ -47,7 +49,7 @@ fn bad_options_are_typed_errors_naming_the_field() {
         let mut a = AdaptiveOptions::default();
         f(&mut a);
         Stepper::new(
-            &sys,
+            &mut Oscillator { omega: 1.0 },
             0.0,
             y0,
             StepperOptions {
@@ -80,12 +82,12 @@ fn bad_options_are_typed_errors_naming_the_field() {
         ..StepperOptions::default()
     };
     assert_eq!(
-        name_of(Stepper::new(&sys, 0.0, y0, window).err()),
+        name_of(Stepper::new(&mut sys, 0.0, y0, window).err()),
         "chatter_window"
     );
     assert!(matches!(
         Stepper::new(
-            &sys,
+            &mut sys,
             0.0,
             SVector::<f64, 2>::new(f64::NAN, 0.0),
             StepperOptions::default()
@@ -97,7 +99,7 @@ fn bad_options_are_typed_errors_naming_the_field() {
 /// y' = y², y(0) = 1: y = 1/(1 − t) blows up at t = 1.
 struct BlowUp;
 impl System<1> for BlowUp {
-    fn rhs(&self, _t: f64, y: &SVector<f64, 1>) -> SVector<f64, 1> {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 1>) -> SVector<f64, 1> {
         SVector::<f64, 1>::new(y[0] * y[0])
     }
 }
@@ -105,9 +107,9 @@ impl System<1> for BlowUp {
 #[test]
 fn a_blow_up_ends_in_an_error_not_a_non_finite_state() {
     let y0 = SVector::<f64, 1>::new(1.0);
-    let mut s = Stepper::new(&BlowUp, 0.0, y0, StepperOptions::default()).unwrap();
+    let mut s = Stepper::new(&mut BlowUp, 0.0, y0, StepperOptions::default()).unwrap();
     let err = loop {
-        match s.step(&BlowUp, 0.3) {
+        match s.step(&mut BlowUp, 0.3) {
             Ok(_) => assert!(s.y()[0].is_finite()),
             Err(e) => break e,
         }
@@ -121,9 +123,9 @@ fn a_blow_up_ends_in_an_error_not_a_non_finite_state() {
         }),
         ..StepperOptions::default()
     };
-    let mut s = Stepper::new(&BlowUp, 0.0, y0, opts).unwrap();
+    let mut s = Stepper::new(&mut BlowUp, 0.0, y0, opts).unwrap();
     let err = loop {
-        if let Err(e) = s.step(&BlowUp, 0.1) {
+        if let Err(e) = s.step(&mut BlowUp, 0.1) {
             break e;
         }
         // finite while Ok (the numerical pole lags the exact one at t = 1, so
@@ -138,13 +140,13 @@ struct Chatter {
     p: f64,
 }
 impl System<1> for Chatter {
-    fn rhs(&self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+    fn rhs(&mut self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
         SVector::<f64, 1>::new(1.0)
     }
     fn event_count(&self) -> usize {
         1
     }
-    fn events(&self, _t: f64, y: &SVector<f64, 1>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, y: &SVector<f64, 1>, g: &mut [f64]) {
         g[0] = (std::f64::consts::PI * y[0] / self.p).sin();
     }
 }
@@ -152,12 +154,12 @@ impl System<1> for Chatter {
 #[test]
 fn chattering_is_an_error_naming_time_and_event() {
     // one crossing every 1 ps: 201 events within 1 ns after ~0.2 ns
-    let sys = Chatter { p: 1e-12 };
+    let mut sys = Chatter { p: 1e-12 };
     let y0 = SVector::<f64, 1>::new(0.5e-12);
-    let mut s = Stepper::new(&sys, 0.0, y0, StepperOptions::default()).unwrap();
+    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
     let mut events = 0;
     let err = loop {
-        match s.step(&sys, 0.7e-12) {
+        match s.step(&mut sys, 0.7e-12) {
             Ok(StepOutcome::Event { .. }) => events += 1,
             Ok(StepOutcome::Advanced { .. }) => {}
             Err(e) => break e,
@@ -179,10 +181,10 @@ fn chattering_is_an_error_naming_time_and_event() {
         other => panic!("{other:?}"),
     }
     // ... and sparse events never trip it
-    let sys = Chatter { p: 1e-8 };
-    let mut s = Stepper::new(&sys, 0.0, y0, StepperOptions::default()).unwrap();
+    let mut sys = Chatter { p: 1e-8 };
+    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
     for _ in 0..4000 {
-        s.step(&sys, 0.7e-9).unwrap();
+        s.step(&mut sys, 0.7e-9).unwrap();
     }
     assert!(s.stats().events > 200);
 }
@@ -190,13 +192,13 @@ fn chattering_is_an_error_naming_time_and_event() {
 /// y' = 1 with g = (y − 1)² − 0.01: two crossings, at 0.9 and 1.1.
 struct Dip;
 impl System<1> for Dip {
-    fn rhs(&self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+    fn rhs(&mut self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
         SVector::<f64, 1>::new(1.0)
     }
     fn event_count(&self) -> usize {
         1
     }
-    fn events(&self, _t: f64, y: &SVector<f64, 1>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, y: &SVector<f64, 1>, g: &mut [f64]) {
         g[0] = (y[0] - 1.0).powi(2) - 0.01;
     }
 }
@@ -205,9 +207,9 @@ impl System<1> for Dip {
 fn the_sign_scan_catches_two_crossings_in_one_step() {
     let y0 = SVector::<f64, 1>::new(0.5);
     // without the scan both ends are > 0: the dip is missed (documented)
-    let mut s = Stepper::new(&Dip, 0.5, y0, StepperOptions::default()).unwrap();
+    let mut s = Stepper::new(&mut Dip, 0.5, y0, StepperOptions::default()).unwrap();
     assert!(matches!(
-        s.step(&Dip, 1.0),
+        s.step(&mut Dip, 1.0),
         Ok(StepOutcome::Advanced { .. })
     ));
     // with 4 sub-samples, the one at 1.0 is inside the dip
@@ -215,8 +217,8 @@ fn the_sign_scan_catches_two_crossings_in_one_step() {
         scan_substeps: 4,
         ..StepperOptions::default()
     };
-    let mut s = Stepper::new(&Dip, 0.5, y0, opts).unwrap();
-    match s.step(&Dip, 1.0).unwrap() {
+    let mut s = Stepper::new(&mut Dip, 0.5, y0, opts).unwrap();
+    match s.step(&mut Dip, 1.0).unwrap() {
         StepOutcome::Event { index: 0, t } => {
             // landed within 1e-6 of the step (1 s) past the first crossing
             assert!((0.0..=1e-6).contains(&(t - 0.9)), "t = {t}");
@@ -228,28 +230,28 @@ fn the_sign_scan_catches_two_crossings_in_one_step() {
 }
 
 /// A system whose event count changes under the stepper.
-struct Shifty(std::cell::Cell<usize>);
+struct Shifty(usize);
 impl System<1> for Shifty {
-    fn rhs(&self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+    fn rhs(&mut self, _t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
         SVector::<f64, 1>::new(1.0)
     }
     fn event_count(&self) -> usize {
-        self.0.get()
+        self.0
     }
-    fn events(&self, _t: f64, _y: &SVector<f64, 1>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, _y: &SVector<f64, 1>, g: &mut [f64]) {
         g.fill(1.0);
     }
 }
 
 #[test]
 fn a_changed_event_count_is_an_error() {
-    let sys = Shifty(std::cell::Cell::new(1));
-    let mut s = Stepper::new(&sys, 0.0, SVector::zeros(), StepperOptions::default()).unwrap();
-    s.step(&sys, 0.1).unwrap();
-    sys.0.set(2);
-    s.refresh_events(&sys);
+    let mut sys = Shifty(1);
+    let mut s = Stepper::new(&mut sys, 0.0, SVector::zeros(), StepperOptions::default()).unwrap();
+    s.step(&mut sys, 0.1).unwrap();
+    sys.0 = 2;
+    s.refresh_events(&mut sys);
     assert_eq!(
-        s.step(&sys, 0.1),
+        s.step(&mut sys, 0.1),
         Err(OdeError::EventCountChanged {
             expected: 1,
             found: 2

@@ -19,13 +19,13 @@ struct Random {
 }
 
 impl System<2> for Random {
-    fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
         self.a * y + self.b + SVector::<f64, 2>::new(self.c * y[0] * y[0], 0.0)
     }
     fn event_count(&self) -> usize {
         1
     }
-    fn events(&self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
         g[0] = self.w.dot(y) + self.d;
     }
 }
@@ -81,7 +81,7 @@ proptest! {
 
     #[test]
     fn no_step_jumps_a_sign_change(
-        sys in system(false),
+        mut sys in system(false),
         y0 in [coef(), coef()],
         h in 1e-3f64..0.3,
         illinois in any::<bool>(),
@@ -89,17 +89,17 @@ proptest! {
         scan in 0usize..4,
     ) {
         let y0 = SVector::<f64, 2>::new(y0[0], y0[1]);
-        let mut s = Stepper::new(&sys, 0.0, y0, options(illinois, adaptive, scan)).unwrap();
+        let mut s = Stepper::new(&mut sys, 0.0, y0, options(illinois, adaptive, scan)).unwrap();
         for _ in 0..60 {
             let (t0, ya) = (s.t(), *s.y());
             let side0 = sys.g(&ya) > 0.0;
-            match s.step(&sys, h) {
+            match s.step(&mut sys, h) {
                 Ok(StepOutcome::Advanced { t }) => {
                     // The end's side, recomputed here, is the start's.
                     prop_assert_eq!(sys.g(s.y()) > 0.0, side0);
                     if !adaptive {
                         // Fixed: exactly the step asked, and exactly Gill's step.
-                        prop_assert_eq!(s.y(), &gill_step(&sys, t0, &ya, h));
+                        prop_assert_eq!(s.y(), &gill_step(&mut sys, t0, &ya, h));
                         prop_assert!((t - t0 - h).abs() <= 4.0 * f64::EPSILON * t.abs().max(h));
                     }
                 }
@@ -119,15 +119,15 @@ proptest! {
 
     #[test]
     fn never_a_non_finite_state_without_an_error(
-        sys in system(true),
+        mut sys in system(true),
         y0 in [coef(), coef()],
         h in 1e-2f64..1.0,
         adaptive in any::<bool>(),
     ) {
         let y0 = SVector::<f64, 2>::new(y0[0], y0[1]);
-        let mut s = Stepper::new(&sys, 0.0, y0, options(true, adaptive, 0)).unwrap();
+        let mut s = Stepper::new(&mut sys, 0.0, y0, options(true, adaptive, 0)).unwrap();
         for _ in 0..300 {
-            match s.step(&sys, h) {
+            match s.step(&mut sys, h) {
                 Ok(_) => {
                     prop_assert!(s.t().is_finite());
                     prop_assert!(s.y().iter().all(|v| v.is_finite()));

@@ -8,15 +8,16 @@ use nalgebra::SVector;
 
 /// Max-norm error at T = 10 s of a fixed-step run with n steps.
 fn error_at_10(form: GillForm, n: usize) -> f64 {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     let opts = StepperOptions {
         form,
         ..StepperOptions::default()
     };
-    let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), opts).unwrap();
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 0.0, y0, opts).unwrap();
     let h = 10.0 / n as f64;
     for _ in 0..n {
-        s.step(&sys, h).unwrap();
+        s.step(&mut sys, h).unwrap();
     }
     (s.y() - sys.exact(s.t())).amax()
 }
@@ -43,10 +44,11 @@ fn error_falls_by_16_per_halving_in_both_forms() {
 
 #[test]
 fn stepper_counts_exactly_four_rhs_calls_per_step() {
-    let sys = Oscillator { omega: 1.0 };
-    let mut s = Stepper::new(&sys, 0.0, sys.exact(0.0), StepperOptions::default()).unwrap();
+    let mut sys = Oscillator { omega: 1.0 };
+    let y0 = sys.exact(0.0);
+    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
     for _ in 0..1000 {
-        s.step(&sys, 0.01).unwrap();
+        s.step(&mut sys, 0.01).unwrap();
     }
     let st = s.stats();
     assert_eq!((st.steps, st.rhs_calls, st.event_calls), (1000, 4000, 0));
@@ -55,15 +57,15 @@ fn stepper_counts_exactly_four_rhs_calls_per_step() {
 
 #[test]
 fn both_forms_agree_to_round_off() {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     let h = 0.01;
     let mut yb = sys.exact(0.0);
     let (mut yr, mut q) = (yb, SVector::<f64, 2>::zeros());
     let n = 1000;
     for i in 0..n {
         let t = i as f64 * h;
-        yb = gill_step(&sys, t, &yb, h);
-        gill_step_register(&sys, t, &mut yr, &mut q, h);
+        yb = gill_step(&mut sys, t, &yb, h);
+        gill_step_register(&mut sys, t, &mut yr, &mut q, h);
     }
     // Each step rounds a few times at |y| ≤ 1, so the forms can drift apart by
     // at most ~10 ε a step: n · 10 ε = 2.2e-12 bounds the difference.
@@ -81,7 +83,7 @@ fn both_forms_agree_to_round_off() {
 #[test]
 #[ignore = "1e7 steps of each form: a measurement, run by hand"]
 fn round_off_growth_over_1e7_steps() {
-    let sys = Oscillator { omega: 1.0 };
+    let mut sys = Oscillator { omega: 1.0 };
     let h = (2.0f64).powi(-17);
     let mut yb = sys.exact(0.0);
     let (mut yr, mut q) = (yb, SVector::<f64, 2>::zeros());
@@ -90,8 +92,8 @@ fn round_off_growth_over_1e7_steps() {
     for decade in [100_000u64, 1_000_000, 10_000_000] {
         while i < decade {
             let t = i as f64 * h;
-            yb = gill_step(&sys, t, &yb, h);
-            gill_step_register(&sys, t, &mut yr, &mut q, h);
+            yb = gill_step(&mut sys, t, &yb, h);
+            gill_step_register(&mut sys, t, &mut yr, &mut q, h);
             i += 1;
         }
         let ex = sys.exact(i as f64 * h);

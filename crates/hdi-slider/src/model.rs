@@ -1,7 +1,5 @@
 //! The equations of motion of the tripad (model.md §1–3) as an [`hdi_ode::System`].
 
-use std::cell::Cell;
-
 use nalgebra::SVector;
 
 use hdi_forces::{ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime};
@@ -58,12 +56,12 @@ fn key(t: f64, y: &State) -> Key {
 /// stays smooth over the step.
 ///
 /// The right-hand side and the event functions sample the disk under the three pads
-/// through [`Tripad::kinematics`], which keeps the last point it evaluated (in a
-/// [`Cell`]): the stepper evaluates the events at a step's end and the next step's
-/// first stage at the same (t, y), and the pair then costs one set of three samples,
-/// not two. The kinematics do not depend on the regimes or bridges, so a regime switch
-/// leaves the cache valid. A `Tripad` is therefore `Send` but not `Sync`: one run, one
-/// thread.
+/// through [`Tripad::kinematics`], which keeps the last point it evaluated: the stepper
+/// evaluates the events at a step's end and the next step's first stage at the same
+/// (t, y), and the pair then costs one set of three samples, not two. The kinematics do
+/// not depend on the regimes or bridges, so a regime switch leaves the cache valid. The
+/// cache is a plain field, written through the `&mut self` of [`hdi_ode::System`], so a
+/// `Tripad` is `Send` and `Sync`.
 #[derive(Debug, Clone)]
 pub struct Tripad<'d> {
     disk: &'d Disk,
@@ -82,9 +80,9 @@ pub struct Tripad<'d> {
     /// Bridge state and regime of each pad; the regime is fixed between events.
     pub states: [PadState; 3],
     /// Key (the bits of t and y) of the last point [`Tripad::kinematics`] evaluated...
-    last_key: Cell<Key>,
+    last_key: Key,
     /// ... and the three pads' kinematics there (always the pair of a real evaluation).
-    last_pads: Cell<[PadKinematics; 3]>,
+    last_pads: [PadKinematics; 3],
 }
 
 impl<'d> Tripad<'d> {
@@ -121,7 +119,7 @@ impl<'d> Tripad<'d> {
         let laws = [law(&contacts[0])?, law(&contacts[1])?, law(&contacts[2])?];
         let s = &params.slider;
         let u = &params.suspension;
-        let sys = Tripad {
+        let mut sys = Tripad {
             disk,
             pads: [
                 (s.pads[0].x, s.pads[0].y),
@@ -148,13 +146,12 @@ impl<'d> Tripad<'d> {
                 left_film_at: 0.0,
                 regime: Regime::Flying,
             }; 3],
-            last_key: Cell::new(key(0.0, &State::zeros())),
-            last_pads: Cell::new([PadKinematics::default(); 3]),
+            last_key: key(0.0, &State::zeros()),
+            last_pads: [PadKinematics::default(); 3],
         };
         // Fill the cache with a real evaluation, so that key and values always agree.
         let (t, y) = (0.0, State::zeros());
-        sys.last_pads
-            .set([sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)]);
+        sys.last_pads = [sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)];
         Ok(sys)
     }
 
@@ -221,17 +218,17 @@ impl<'d> Tripad<'d> {
     /// stage), it returns the stored values, bit for bit what it would compute.
     #[inline]
     #[must_use]
-    pub fn kinematics(&self, t: f64, y: &State) -> [PadKinematics; 3] {
+    pub fn kinematics(&mut self, t: f64, y: &State) -> [PadKinematics; 3] {
         let k = key(t, y);
-        let last = self.last_key.get();
+        let last = &self.last_key;
         // Element by element (an array `==` of 56 bytes becomes a memcmp call); t first,
         // as it differs at most stages.
         if (0..7).all(|r| last[r] == k[r]) {
-            return self.last_pads.get();
+            return self.last_pads;
         }
         let pads = [self.pad(0, t, y), self.pad(1, t, y), self.pad(2, t, y)];
-        self.last_key.set(k);
-        self.last_pads.set(pads);
+        self.last_key = k;
+        self.last_pads = pads;
         pads
     }
 
@@ -268,7 +265,7 @@ impl<'d> Tripad<'d> {
 
 impl System<6> for Tripad<'_> {
     #[inline]
-    fn rhs(&self, t: f64, y: &State) -> State {
+    fn rhs(&mut self, t: f64, y: &State) -> State {
         let [(ks, cs), (kt, ct), (kp, cp)] = self.susp;
         let mut fz = -self.load - cs * y[3] - ks * y[0];
         let mut mt = -ct * y[4] - kt * y[1];
@@ -297,7 +294,7 @@ impl System<6> for Tripad<'_> {
     }
 
     #[inline]
-    fn events(&self, t: f64, y: &State, g: &mut [f64]) {
+    fn events(&mut self, t: f64, y: &State, g: &mut [f64]) {
         let k = self.kinematics(t, y);
         for i in 0..3 {
             let s = self.laws[i].switching(k[i].gap, &self.states[i]);
@@ -336,8 +333,9 @@ mod tests {
             .map(|i| sys.pad_force(i, &sys.pad(i, 0.0, &y), 0.0))
             .collect();
         // Position of pad i's bottom for (z, θ, φ), linear kinematics: p = (x + e θ, y + e φ, z + xθ + yφ) − (0,0,e).
+        let pads = sys.pads;
         let pos = |i: usize, q: [f64; 3]| {
-            let (x, yy) = sys.pads[i];
+            let (x, yy) = pads[i];
             [x + e * q[1], yy + e * q[2], q[0] + x * q[1] + yy * q[2]]
         };
         let q0 = [y[0], y[1], y[2]];

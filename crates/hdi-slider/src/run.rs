@@ -474,8 +474,9 @@ impl<'a> Runner<'a> {
             None => initial_state(self.params, &self.sys, self.disk)?,
         };
         self.sys.start(0.0, &y0);
+        let options = self.options();
         let mut stepper =
-            Stepper::new(&self.sys, 0.0, y0, self.options()).map_err(|e| self.map_ode(e))?;
+            Stepper::new(&mut self.sys, 0.0, y0, options).map_err(|e| self.map_ode(e))?;
 
         let mut win = Window::new(settle, t_end);
         let mut traj = Trajectory::default();
@@ -523,8 +524,10 @@ impl<'a> Runner<'a> {
             h = h.min(remaining);
             let during = self.sys.regimes();
             // f(t0, y0) under the step's regimes: the step's first stage, cached.
-            let f0 = *stepper.derivative_or_eval(&self.sys);
-            let outcome = stepper.step(&self.sys, h).map_err(|e| self.map_ode(e))?;
+            let f0 = *stepper.derivative_or_eval(&mut self.sys);
+            let outcome = stepper
+                .step(&mut self.sys, h)
+                .map_err(|e| self.map_ode(e))?;
             let t1 = stepper.t();
             let y1 = *stepper.y();
             // The stepper has just evaluated the events at (t1, y1): the pads are cached.
@@ -547,7 +550,7 @@ impl<'a> Runner<'a> {
             // the derivatives at both ends are the stepper's own (the next step reuses f1).
             let mut t_out = next_out as f64 * dt_out;
             if t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
-                let f1 = *stepper.derivative_or_eval(&self.sys);
+                let f1 = *stepper.derivative_or_eval(&mut self.sys);
                 let hs = t1 - t0;
                 while t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
                     let s = ((t_out - t0) / hs).clamp(0.0, 1.0);
@@ -577,7 +580,7 @@ impl<'a> Runner<'a> {
                         regime_changes.push(change);
                     }
                 }
-                stepper.refresh_events(&self.sys);
+                stepper.refresh_events(&mut self.sys);
                 if t1 >= settle {
                     // The new regime's pressure at the landing (a damper's jump on touching).
                     for (i, k) in kin.iter().enumerate() {

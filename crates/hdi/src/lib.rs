@@ -57,12 +57,10 @@
 //!
 //! ## Threads
 //! The parameter sets, a [`Simulation`] (parameters and disk), a finished [`Run`] with its
-//! [`Summary`] and [`Trajectory`], the surfaces, force laws and steppers, the designs,
-//! records and regressions of a study, and [`Error`] are all `Send + Sync`: build once,
-//! share across threads, run on many. The one exception is the slider's equations of
-//! motion, [`slider::Tripad`], which is `Send` but not `Sync` (it caches the pads'
-//! kinematics of the last point in a `Cell`): one run, one thread. `tests/facade.rs`
-//! asserts all of these.
+//! [`Summary`] and [`Trajectory`], the surfaces, force laws and steppers, the slider's
+//! equations of motion [`slider::Tripad`], the designs, records and regressions of a
+//! study, and [`Error`] are all `Send + Sync`: build once, share across threads, run on
+//! many. `tests/facade.rs` asserts all of these.
 //!
 //! ## References
 //! H. Matsuoka, S. Fukui, T. Kato, "Influence of the meniscus force for contact

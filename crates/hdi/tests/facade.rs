@@ -17,7 +17,6 @@ fn short() -> Params {
 #[test]
 fn the_main_types_are_send_and_sync_as_documented() {
     fn send_sync<T: Send + Sync>() {}
-    fn send<T: Send>() {}
     send_sync::<Params>();
     send_sync::<Simulation>();
     send_sync::<Run>();
@@ -35,9 +34,9 @@ fn the_main_types_are_send_and_sync_as_documented() {
     send_sync::<StudySummary>();
     // Errors can cross threads and be boxed as `dyn Error + Send + Sync`.
     send_sync::<hdi::Error>();
-    // The equations of motion keep a cache of the last pad kinematics in a `Cell`:
-    // one run, one thread.
-    send::<hdi::slider::Tripad<'static>>();
+    // The equations of motion keep their cache of the last pad kinematics in plain
+    // fields (hdi_ode::System takes `&mut self`), so they are shared like the rest.
+    send_sync::<hdi::slider::Tripad<'static>>();
 }
 
 #[test]

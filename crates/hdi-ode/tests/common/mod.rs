@@ -3,7 +3,6 @@
 
 use hdi_ode::System;
 use nalgebra::SVector;
-use std::cell::Cell;
 
 /// Harmonic oscillator x'' = −ω² x, y = (x, v).
 pub struct Oscillator {
@@ -12,7 +11,7 @@ pub struct Oscillator {
 }
 
 impl System<2> for Oscillator {
-    fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
         SVector::<f64, 2>::new(y[1], -self.omega * self.omega * y[0])
     }
 }
@@ -36,12 +35,12 @@ pub struct Bounce {
     /// Drop height H \[m\].
     pub height: f64,
     /// Discrete state: in contact with the spring.
-    pub contact: Cell<bool>,
+    pub contact: bool,
 }
 
 impl System<2> for Bounce {
-    fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
-        let spring = if self.contact.get() {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+        let spring = if self.contact {
             -self.omega * self.omega * y[0]
         } else {
             0.0
@@ -51,7 +50,7 @@ impl System<2> for Bounce {
     fn event_count(&self) -> usize {
         1
     }
-    fn events(&self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
         g[0] = y[0];
     }
 }
@@ -63,7 +62,7 @@ impl Bounce {
             gravity: 9.81,
             omega: 2.0 * std::f64::consts::PI * 50.0,
             height: 0.05,
-            contact: Cell::new(false),
+            contact: false,
         }
     }
     /// Start state (H, 0).
@@ -133,12 +132,12 @@ pub struct Bilinear {
     /// Angular frequency on the x ≤ 0 side ω₂ \[rad/s\].
     pub omega_down: f64,
     /// Discrete state: on the x ≤ 0 side.
-    pub down: Cell<bool>,
+    pub down: bool,
 }
 
 impl System<2> for Bilinear {
-    fn rhs(&self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
-        let w = if self.down.get() {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+        let w = if self.down {
             self.omega_down
         } else {
             self.omega_up
@@ -148,7 +147,7 @@ impl System<2> for Bilinear {
     fn event_count(&self) -> usize {
         1
     }
-    fn events(&self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
+    fn events(&mut self, _t: f64, y: &SVector<f64, 2>, g: &mut [f64]) {
         g[0] = y[0];
     }
 }
