@@ -63,6 +63,26 @@ pub enum OdeError {
         /// The step that was too small, h \[s\].
         h: f64,
     },
+    /// A dense-output time outside the step it interpolates.
+    #[error("t = {t} s is outside the step [{t0}, {t1}] s that the dense output interpolates")]
+    OutsideStep {
+        /// The time asked for, t \[s\].
+        t: f64,
+        /// Start of the step t0 \[s\].
+        t0: f64,
+        /// End of the step t1 \[s\].
+        t1: f64,
+    },
+    /// No dense output: no step since the stepper was built or its state was set, or
+    /// the system's discrete state was refreshed before the step's end derivative was
+    /// taken (it would be the new state's, not the step's).
+    #[error(
+        "no dense output at t = {t} s: no step taken, or the system changed before it was asked for"
+    )]
+    NoDenseOutput {
+        /// Current time of the stepper, t \[s\].
+        t: f64,
+    },
     /// The system reports a different number of event functions than at construction.
     #[error("the system has {found} event functions, the stepper was built for {expected}")]
     EventCountChanged {

@@ -16,10 +16,13 @@
 //!   an optional sub-sampled sign scan, and a chatter guard;
 //! - fixed steps chosen by the caller, or step-doubling error control
 //!   ([`StepControl::Adaptive`]);
-//! - a cubic [`hermite`] interpolant for output between accepted steps.
+//! - dense output of the last accepted step ([`Stepper::dense_output`],
+//!   [`Stepper::interpolate`]): the cubic Hermite on the stepper's own derivatives,
+//!   and the scalar [`CubicHermite`] with its stationary points and the bounds of its
+//!   basis, for the extrema of a quantity between steps.
 //!
-//! It is not a general ODE suite: no stiff methods, no dense output of its
-//! own, no recording (the caller's loop records).
+//! It is not a general ODE suite: no stiff methods, no recording (the caller's loop
+//! records).
 //!
 //! # Quick start
 //!
@@ -95,7 +98,7 @@ pub use gill::{
     GILL_A, GILL_B, GILL_C, GILL_REG_A, GILL_REG_B, GILL_REG_C, gill_step, gill_step_register,
     gill_step_register_with_derivative, gill_step_with_derivative,
 };
-pub use hermite::hermite;
+pub use hermite::{CubicHermite, DenseStep, hermite};
 pub use options::{AdaptiveOptions, ErrorNorm, GillForm, Locator, StepControl, StepperOptions};
 pub use stats::Stats;
 pub use stepper::{StepOutcome, Stepper};

@@ -2,8 +2,8 @@
 
 use crate::gill::{gill_step_register_with_derivative, gill_step_with_derivative};
 use crate::{
-    AdaptiveOptions, ErrorNorm, GillForm, Locator, OdeError, Stats, StepControl, StepperOptions,
-    System,
+    AdaptiveOptions, DenseStep, ErrorNorm, GillForm, Locator, OdeError, Stats, StepControl,
+    StepperOptions, System,
 };
 use nalgebra::SVector;
 
@@ -24,6 +24,19 @@ pub enum StepOutcome {
         /// The landing time t \[s\], at most `event_time_tol · h` past the crossing.
         t: f64,
     },
+}
+
+/// Where the last accepted step's end (y1, f1) is, for its dense output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum End {
+    /// No step since the stepper was built or its state was set, or the system changed
+    /// before f1 was taken.
+    Lost,
+    /// At the current point, under the step's discrete state: the derivative there
+    /// (`f`, evaluated if not yet) is f1.
+    Current,
+    /// In `saved_end`: taken, then the system changed.
+    Saved,
 }
 
 /// How a trial step is propagated from its start: one Gill step, or (under
@@ -55,10 +68,20 @@ struct Start<const N: usize> {
 #[derive(Debug, Clone)]
 pub struct Stepper<const N: usize> {
     t: f64,
+    /// Start time of the last accepted step t0 \[s\].
+    t_prev: f64,
     y: SVector<f64, N>,
-    q: SVector<f64, N>,
+    /// The derivative f(t, y), valid when `f_valid`.
     f: SVector<f64, N>,
+    /// State and derivative at the last step's start (its dense output's t0 end).
+    y_prev: SVector<f64, N>,
+    f_prev: SVector<f64, N>,
+    q: SVector<f64, N>,
     f_valid: bool,
+    /// Where the last step's end (y1, f1) is, for its dense output.
+    end: End,
+    /// The last step's end (y1, f1), kept when the system changed after f1 was taken.
+    saved_end: (SVector<f64, N>, SVector<f64, N>),
     /// Event values at the current point.
     g: Vec<f64>,
     /// Scratch: event values at the bracket's ends and at a trial point.
@@ -123,10 +146,15 @@ impl<const N: usize> Stepper<N> {
         };
         let mut s = Self {
             t: t0,
+            t_prev: t0,
             y: y0,
-            q: SVector::zeros(),
             f: SVector::zeros(),
+            y_prev: y0,
+            f_prev: SVector::zeros(),
+            q: SVector::zeros(),
             f_valid: false,
+            end: End::Lost,
+            saved_end: (SVector::zeros(), SVector::zeros()),
             g: vec![0.0; m],
             g_lo: vec![0.0; m],
             g_hi: vec![0.0; m],
@@ -139,7 +167,7 @@ impl<const N: usize> Stepper<N> {
             stats: Stats::default(),
         };
         if m > 0 {
-            sys.events(t0, &s.y, &mut s.g);
+            sys.events(t0, &y0, &mut s.g);
             s.stats.event_calls += 1;
             if !all_finite(&s.g) {
                 return Err(OdeError::NonFinite { t: t0 });
@@ -231,6 +259,64 @@ impl<const N: usize> Stepper<N> {
         &self.f
     }
 
+    /// The dense output of the last accepted step, t0 = its start, t1 = the current
+    /// time, with the stepper's own derivatives at both ends.
+    ///
+    /// f1, the derivative at the step's end, is evaluated here if it is not yet (one
+    /// right-hand side, counted), and the next step reuses it as its first stage: a
+    /// caller that goes on pays nothing for it. At an event, ask before switching the
+    /// system's discrete state: f1 must be the step's own. It stays available after a
+    /// [`refresh_events`](Self::refresh_events) or [`set_state`](Self::set_state) if it
+    /// was taken before; otherwise the stepper cannot know it any more.
+    ///
+    /// # Errors
+    /// [`OdeError::NoDenseOutput`] before the first step, after
+    /// [`set_state`](Self::set_state), or after a refresh that came before f1 was
+    /// taken.
+    #[inline]
+    pub fn dense_output<S: System<N>>(&mut self, sys: &mut S) -> Result<DenseStep<N>, OdeError> {
+        let (y1, f1) = match self.end {
+            End::Current => (self.y, *self.derivative_or_eval(sys)),
+            End::Saved => self.saved_end,
+            End::Lost => return Err(OdeError::NoDenseOutput { t: self.t }),
+        };
+        Ok(DenseStep {
+            t0: self.t_prev,
+            t1: self.t,
+            y0: self.y_prev,
+            y1,
+            f0: self.f_prev,
+            f1,
+        })
+    }
+
+    /// The state at t \[s\] inside the last accepted step, by its dense output
+    /// ([`dense_output`](Self::dense_output), [`DenseStep::interpolate`]).
+    ///
+    /// # Errors
+    /// As [`dense_output`](Self::dense_output), and [`OdeError::OutsideStep`] for a t
+    /// outside the step.
+    pub fn interpolate<S: System<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+    ) -> Result<SVector<f64, N>, OdeError> {
+        self.dense_output(sys)?.interpolate(t)
+    }
+
+    /// Keeps the last step's end for its dense output before the system or the state
+    /// changes (then the derivative at the current point is no longer the step's).
+    fn keep_end(&mut self) {
+        self.end = match self.end {
+            End::Current if self.f_valid => {
+                self.saved_end = (self.y, self.f);
+                End::Saved
+            }
+            End::Current => End::Lost,
+            other => other,
+        };
+    }
+
     /// Re-evaluates the event functions at the current point, and drops the
     /// cached derivative. Call it after changing the system's discrete state
     /// (a regime switch at an event) or anything else the system depends on.
@@ -238,11 +324,47 @@ impl<const N: usize> Stepper<N> {
     /// If the system's event count changed, nothing is evaluated and the next
     /// [`step`](Self::step) returns [`OdeError::EventCountChanged`].
     pub fn refresh_events<S: System<N>>(&mut self, sys: &mut S) {
+        self.keep_end();
         self.f_valid = false;
         if sys.event_count() == self.g.len() && !self.g.is_empty() {
             sys.events(self.t, &self.y, &mut self.g);
             self.stats.event_calls += 1;
         }
+    }
+
+    /// Replaces the state at the current time by `y` (a jump: an impact's restitution,
+    /// a reset), re-evaluates the event functions there, drops the cached derivative
+    /// and clears Gill's register (its carry belongs to the old state). The last
+    /// step's dense output stays as it was if its end derivative was taken before
+    /// (see [`dense_output`](Self::dense_output)).
+    ///
+    /// # Errors
+    /// [`OdeError::NonFinite`] for a non-finite `y` or event value (the stepper then
+    /// keeps the old state).
+    pub fn set_state<S: System<N>>(
+        &mut self,
+        sys: &mut S,
+        y: SVector<f64, N>,
+    ) -> Result<(), OdeError> {
+        if !all_finite(y.as_slice()) {
+            return Err(OdeError::NonFinite { t: self.t });
+        }
+        self.keep_end();
+        let old = self.y;
+        self.y = y;
+        self.q = SVector::zeros();
+        self.f_valid = false;
+        if !self.g.is_empty() && sys.event_count() == self.g.len() {
+            sys.events(self.t, &y, &mut self.g);
+            self.stats.event_calls += 1;
+            if !all_finite(&self.g) {
+                self.y = old;
+                sys.events(self.t, &old, &mut self.g);
+                self.stats.event_calls += 1;
+                return Err(OdeError::NonFinite { t: self.t });
+            }
+        }
+        Ok(())
     }
 
     /// Takes one step.
@@ -332,14 +454,12 @@ impl<const N: usize> Stepper<N> {
         }
         self.derivative_or_eval(sys);
         self.stats.rhs_calls += 3;
+        let (y0, f0) = (&self.y, &self.f);
         let (y1, q1) = match self.options.form {
-            GillForm::Butcher => (
-                gill_step_with_derivative(sys, self.t, &self.y, &self.f, h),
-                self.q,
-            ),
+            GillForm::Butcher => (gill_step_with_derivative(sys, self.t, y0, f0, h), self.q),
             GillForm::Register => {
-                let (mut y, mut q) = (self.y, self.q);
-                gill_step_register_with_derivative(sys, self.t, &mut y, &mut q, &self.f, h);
+                let (mut y, mut q) = (*y0, self.q);
+                gill_step_register_with_derivative(sys, self.t, &mut y, &mut q, f0, h);
                 (y, q)
             }
         };
@@ -573,12 +693,18 @@ impl<const N: usize> Stepper<N> {
         }
     }
 
+    /// Accepts the step to (t, y): the start becomes the dense output's t0 end (f at
+    /// the start is the step's first stage, always evaluated).
     #[inline]
     fn commit(&mut self, t: f64, y: SVector<f64, N>, q: SVector<f64, N>) {
-        self.t = t;
+        self.y_prev = self.y;
+        self.f_prev = self.f;
         self.y = y;
+        self.t_prev = self.t;
+        self.t = t;
         self.q = q;
         self.f_valid = false;
+        self.end = End::Current;
         self.stats.steps += 1;
     }
 

@@ -3,7 +3,8 @@
 
 use hdi_forces::Regime;
 use hdi_ode::{
-    AdaptiveOptions, GillForm, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
+    AdaptiveOptions, CubicHermite, GillForm, OdeError, StepControl, StepOutcome, Stepper,
+    StepperOptions,
 };
 use hdi_surface::HeightField;
 
@@ -158,78 +159,6 @@ pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<S
             Ok(State::new(q[0], q[1], q[2], 0.0, 0.0, 0.0))
         }
     }
-}
-
-/// The cubic Hermite interpolant on \[0, 1\] of values p0, p1 and scaled slopes m0 = h ṗ0,
-/// m1 = h ṗ1.
-#[inline]
-fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
-    let s2 = s * s;
-    let s3 = s2 * s;
-    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
-        + (s3 - 2.0 * s2 + s) * m0
-        + (-2.0 * s3 + 3.0 * s2) * p1
-        + (s3 - s2) * m1
-}
-
-/// Monomial coefficients (a0, a1, a2, a3) of the cubic Hermite interpolant on \[0, 1\]
-/// of values p0, p1 and scaled slopes m0, m1: p(s) = a0 + a1 s + a2 s² + a3 s³.
-#[inline]
-fn hermite_coefficients(p0: f64, m0: f64, p1: f64, m1: f64) -> [f64; 4] {
-    [
-        p0,
-        m0,
-        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
-        2.0 * p0 + m0 - 2.0 * p1 + m1,
-    ]
-}
-
-/// Roots in (0, 1) of a s² + b s + c, by the numerically stable formula.
-fn unit_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
-    let inside = |s: f64| (s.is_finite() && s > 0.0 && s < 1.0).then_some(s);
-    let scale = a.abs().max(b.abs()).max(c.abs());
-    if scale == 0.0 {
-        return [None, None];
-    }
-    if a.abs() <= 1e-12 * scale {
-        return if b == 0.0 {
-            [None, None]
-        } else {
-            [inside(-c / b), None]
-        };
-    }
-    let disc = b * b - 4.0 * a * c;
-    if disc < 0.0 {
-        return [None, None];
-    }
-    let q = -0.5 * (b + b.signum() * disc.sqrt());
-    let r2 = if q == 0.0 { None } else { inside(c / q) };
-    [inside(q / a), r2]
-}
-
-/// Interior stationary points s ∈ (0, 1) of the cubic Hermite interpolant.
-fn hermite_stationary(p0: f64, m0: f64, p1: f64, m1: f64) -> [Option<f64>; 2] {
-    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
-    unit_roots(3.0 * a3, 2.0 * a2, a1)
-}
-
-/// Interior stationary points s ∈ (0, 1) of the linear contact force
-/// F(s) = −k g(s) − (c/h) g'(s) along the cubic Hermite g of a step of length h.
-fn contact_force_stationary(
-    p0: f64,
-    m0: f64,
-    p1: f64,
-    m1: f64,
-    k: f64,
-    c_over_h: f64,
-) -> [Option<f64>; 2] {
-    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
-    // F'(s) = −k (a1 + 2 a2 s + 3 a3 s²) − (c/h)(2 a2 + 6 a3 s).
-    unit_roots(
-        -3.0 * k * a3,
-        -2.0 * k * a2 - 6.0 * c_over_h * a3,
-        -k * a1 - 2.0 * c_over_h * a2,
-    )
 }
 
 /// The state of one run in progress.
@@ -397,19 +326,18 @@ impl<'a> Runner<'a> {
     ) {
         let settle = win.start;
         let hs = t1 - t0;
-        let (m0, m1) = (hs * k0.gap_rate, hs * k1.gap_rate);
+        let gap = CubicHermite::from_ends(hs, k0.gap, k0.gap_rate, k1.gap, k1.gap_rate);
         win.gap(i, k1.gap, t1);
-        // The Hermite basis bounds the cubic: g(s) ≤ max(g0, g1) + 4/27 (|m0| + |m1|),
-        // |g'(s)| ≤ 1.5 |g1 − g0| + |m0| + |m1| on [0, 1]. Where the bound cannot beat
-        // the window's maximum, the interior search is skipped: the same result, cheaper.
-        let wiggle = m0.abs() + m1.abs();
+        // The Hermite basis bounds the cubic (CubicHermite::upper_bound): where the bound
+        // cannot beat the window's maximum, the interior search is skipped: the same
+        // result, cheaper.
         let straddles = t0 < settle;
-        if straddles || k0.gap.max(k1.gap) + 4.0 / 27.0 * wiggle > win.pads[i].max_gap {
-            let [c0, c1] = hermite_stationary(k0.gap, m0, k1.gap, m1);
+        if straddles || gap.upper_bound() > win.pads[i].max_gap {
+            let [c0, c1] = gap.stationary_points();
             let c2 = straddles.then(|| (settle - t0) / hs);
             for s in [c0, c1, c2].into_iter().flatten() {
                 if t0 + s * hs >= settle {
-                    win.gap(i, hermite(k0.gap, m0, k1.gap, m1, s), t0 + s * hs);
+                    win.gap(i, gap.value(s), t0 + s * hs);
                 }
             }
         }
@@ -419,17 +347,18 @@ impl<'a> Runner<'a> {
         if regime == Regime::Contacting {
             let c = self.sys.contacts()[i];
             let area = std::f64::consts::PI * c.contact_radius * c.contact_radius;
-            let deepest = -(k0.gap.min(k1.gap) - 4.0 / 27.0 * wiggle);
-            let fastest = (1.5 * (k1.gap - k0.gap).abs() + wiggle) / hs;
+            let deepest = -gap.lower_bound();
+            let fastest = gap.slope_bound() / hs;
             let bound = (c.stiffness * deepest + c.damping * fastest) / area;
             // The bound is the linear law's; other laws always search.
             let linear = self.params.contact.law == ContactModel::Linear;
             if !linear || bound > win.pads[i].max_contact_pressure.max(pmax) {
-                let [a0, a1, a2, a3] = hermite_coefficients(k0.gap, m0, k1.gap, m1);
-                for s in
-                    contact_force_stationary(k0.gap, m0, k1.gap, m1, c.stiffness, c.damping / hs)
-                        .into_iter()
-                        .flatten()
+                let [a0, a1, a2, a3] = gap.coefficients();
+                // The linear contact force −k g − c ġ along the cubic: α = −k, β = −c/h.
+                for s in gap
+                    .combination_stationary_points(-c.stiffness, -(c.damping / hs))
+                    .into_iter()
+                    .flatten()
                 {
                     if t0 + s * hs >= settle {
                         let k = PadKinematics {
@@ -500,7 +429,6 @@ impl<'a> Runner<'a> {
         let mut next_out = 1usize;
 
         let mut t0 = 0.0;
-        let mut y_prev = y0;
         let mut kin_prev = self.sys.kinematics(0.0, &y0);
         if settle == 0.0 {
             for (i, k) in kin_prev.iter().enumerate() {
@@ -523,8 +451,6 @@ impl<'a> Runner<'a> {
             }
             h = h.min(remaining);
             let during = self.sys.regimes();
-            // f(t0, y0) under the step's regimes: the step's first stage, cached.
-            let f0 = *stepper.derivative_or_eval(&mut self.sys);
             let outcome = stepper
                 .step(&mut self.sys, h)
                 .map_err(|e| self.map_ode(e))?;
@@ -546,16 +472,17 @@ impl<'a> Runner<'a> {
                 }
             }
 
-            // Output samples in (t0, t1], by cubic Hermite interpolation of the state;
-            // the derivatives at both ends are the stepper's own (the next step reuses f1).
+            // Output samples in (t0, t1], from the stepper's dense output of the step
+            // (the derivatives at both ends are its own; the next step reuses f1).
             let mut t_out = next_out as f64 * dt_out;
             if t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
-                let f1 = *stepper.derivative_or_eval(&mut self.sys);
-                let hs = t1 - t0;
+                let dense = stepper
+                    .dense_output(&mut self.sys)
+                    .map_err(|e| self.map_ode(e))?;
                 while t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
-                    let s = ((t_out - t0) / hs).clamp(0.0, 1.0);
-                    let y =
-                        State::from_fn(|r, _| hermite(y_prev[r], hs * f0[r], y1[r], hs * f1[r], s));
+                    let y = dense
+                        .interpolate(t_out.min(t1))
+                        .map_err(|e| self.map_ode(e))?;
                     self.sample(&mut traj, t_out, &y);
                     next_out += 1;
                     t_out = next_out as f64 * dt_out;
@@ -589,7 +516,6 @@ impl<'a> Runner<'a> {
                 }
             }
             t0 = t1;
-            y_prev = y1;
             kin_prev = kin;
         }
 
@@ -630,27 +556,5 @@ impl<'a> Runner<'a> {
             trajectory: traj,
             regime_changes,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn hermite_reproduces_cubics() {
-        // p(s) = s³ − s: p0 = 0, p1 = 0, p'(0) = −1, p'(1) = 2; stationary at 1/√3.
-        let (p0, m0, p1, m1) = (0.0, -1.0, 0.0, 2.0);
-        for s in [0.1, 0.5, 0.9] {
-            approx::assert_relative_eq!(
-                hermite(p0, m0, p1, m1, s),
-                s * s * s - s,
-                max_relative = 1e-14
-            );
-        }
-        let roots = hermite_stationary(p0, m0, p1, m1);
-        let found: Vec<f64> = roots.iter().flatten().copied().collect();
-        assert_eq!(found.len(), 1);
-        approx::assert_relative_eq!(found[0], 1.0 / 3f64.sqrt(), max_relative = 1e-14);
     }
 }
