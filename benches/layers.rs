@@ -157,7 +157,7 @@ impl Walk {
                 self.sys.settle_regimes(t, &y);
                 self.stepper.refresh_events(&mut self.sys);
             }
-            Ok(StepOutcome::Advanced { .. }) => {}
+            Ok(StepOutcome::Advanced { .. } | StepOutcome::StopReached { .. }) => {}
             Err(_) => self.restart(),
         }
         if self.stepper.t() > 0.8e-3 {

@@ -15,6 +15,13 @@ pub enum StepOutcome {
         /// The new time t \[s\].
         t: f64,
     },
+    /// The step ended exactly on the stop time set by
+    /// [`Stepper::set_stop_time`] (`t` is that time, bit for bit), which is then
+    /// cleared.
+    StopReached {
+        /// The new time t \[s\], the stop time.
+        t: f64,
+    },
     /// The step stopped just past the earliest crossing of an event function.
     Event {
         /// Index of the event function that crossed (the earliest by the final
@@ -45,6 +52,18 @@ enum End {
 enum Propagation {
     Single,
     Doubled,
+}
+
+/// The end of an accepted trial step: its length, its end time and whether that is
+/// the stop time.
+#[derive(Debug, Clone, Copy)]
+struct Ends {
+    /// Length of the accepted trial step τ \[s\].
+    tau: f64,
+    /// Its end time t1 \[s\]: t + τ, or the stop time exactly.
+    t1: f64,
+    /// Whether t1 is the stop time.
+    stop: bool,
 }
 
 /// The start point of a trial step, fixed while the step is tried and refined.
@@ -95,6 +114,8 @@ pub struct Stepper<const N: usize> {
     chatter_next: usize,
     /// Step proposed by the error controller h_next \[s\] (adaptive only).
     h_next: f64,
+    /// The stop time t_stop \[s\], if set.
+    t_stop: Option<f64>,
     options: StepperOptions<N>,
     stats: Stats,
 }
@@ -163,6 +184,7 @@ impl<const N: usize> Stepper<N> {
             chatter: Vec::with_capacity(options.chatter_max_events),
             chatter_next: 0,
             h_next,
+            t_stop: None,
             options,
             stats: Stats::default(),
         };
@@ -367,10 +389,50 @@ impl<const N: usize> Stepper<N> {
         Ok(())
     }
 
+    /// Sets a stop time t_stop \[s\]: the step that would pass it is shortened to end on
+    /// it exactly, bit for bit (no round-off drift of t), and returns
+    /// [`StepOutcome::StopReached`]; the stop time is then cleared. A step that would
+    /// end within 100 ε (|t| + h) short of it goes to it instead, so that no sliver of a
+    /// step is left (it lengthens that step by a relative 1e-13 at most).
+    ///
+    /// It composes with events: an event inside the shortened step is landed on as
+    /// usual ([`StepOutcome::Event`]) and the stop time stays set; an event whose
+    /// landing is the stop time itself returns [`StepOutcome::Event`] at t = t_stop,
+    /// and the next [`step`](Self::step) returns [`StepOutcome::StopReached`] at once,
+    /// without work.
+    ///
+    /// # Errors
+    /// [`OdeError::InvalidOption`] (`t_stop`) for a stop time that is not finite or not
+    /// later than the current time.
+    pub fn set_stop_time(&mut self, t_stop: f64) -> Result<(), OdeError> {
+        if !(t_stop.is_finite() && t_stop > self.t) {
+            return Err(OdeError::InvalidOption {
+                name: "t_stop",
+                value: t_stop,
+                range: "finite and later than the stepper's time",
+            });
+        }
+        self.t_stop = Some(t_stop);
+        Ok(())
+    }
+
+    /// The stop time t_stop \[s\], if one is set.
+    #[inline]
+    #[must_use]
+    pub fn stop_time(&self) -> Option<f64> {
+        self.t_stop
+    }
+
+    /// Clears the stop time.
+    pub fn clear_stop_time(&mut self) {
+        self.t_stop = None;
+    }
+
     /// Takes one step.
     ///
-    /// Fixed control tries exactly `h`. Adaptive control takes `h` as an upper
-    /// bound (the caller uses it to land on breakpoints or the end time), uses
+    /// Fixed control tries exactly `h` (or the step to the stop time, if shorter).
+    /// Adaptive control takes `h` as an upper bound (the caller uses it to land on
+    /// breakpoints), uses
     /// the controller's proposal when that is smaller, and retries rejected
     /// tries. Either way, if any event function changes side over the
     /// accepted trial step, the step is refined onto the earliest crossing
@@ -391,9 +453,25 @@ impl<const N: usize> Stepper<N> {
         if !(h.is_finite() && h > 0.0) {
             return Err(OdeError::InvalidStep { h });
         }
+        let (h, stop) = match self.t_stop {
+            None => (h, None),
+            Some(ts) => {
+                if self.t >= ts {
+                    // An event landed on the stop time: nothing is left to integrate.
+                    self.t_stop = None;
+                    return Ok(StepOutcome::StopReached { t: self.t });
+                }
+                let left = ts - self.t;
+                if h >= left - 100.0 * f64::EPSILON * (self.t.abs() + h) {
+                    (left, Some(ts))
+                } else {
+                    (h, None)
+                }
+            }
+        };
         let m = sys.event_count();
         if m == 0 && self.g.is_empty() && matches!(self.options.control, StepControl::Fixed) {
-            return self.fixed_step_without_events(sys, h);
+            return self.fixed_step_without_events(sys, h, stop);
         }
         if m != self.g.len() {
             return Err(OdeError::EventCountChanged {
@@ -431,11 +509,36 @@ impl<const N: usize> Stepper<N> {
                 (tau, y1, q1, Propagation::Doubled)
             }
         };
+        // The step ends on the stop time if it was shortened to it and taken in full.
+        #[allow(
+            clippy::float_cmp,
+            reason = "the controller's τ is h itself or shorter"
+        )]
+        let full = tau == h;
+        let end = Ends {
+            tau,
+            t1: match stop {
+                Some(ts) if full => ts,
+                _ => start.t + tau,
+            },
+            stop: stop.is_some() && full,
+        };
         if m == 0 {
-            self.commit(start.t + tau, y1, q1);
-            return Ok(StepOutcome::Advanced { t: self.t });
+            self.commit(end.t1, y1, q1);
+            return Ok(self.advanced(end.stop));
         }
-        self.find_event(sys, &start, prop, tau, y1, q1)
+        self.find_event(sys, &start, prop, end, y1, q1)
+    }
+
+    /// The outcome of a step taken in full: to the stop time, or not.
+    #[inline]
+    fn advanced(&mut self, stop: bool) -> StepOutcome {
+        if stop {
+            self.t_stop = None;
+            StepOutcome::StopReached { t: self.t }
+        } else {
+            StepOutcome::Advanced { t: self.t }
+        }
     }
 
     /// The hot path of a fixed step with no event functions: no copies of
@@ -447,11 +550,13 @@ impl<const N: usize> Stepper<N> {
         &mut self,
         sys: &mut S,
         h: f64,
+        stop: Option<f64>,
     ) -> Result<StepOutcome, OdeError> {
         let t1 = self.t + h;
         if t1 <= self.t {
             return Err(OdeError::StepTooSmall { t: self.t, h });
         }
+        let t1 = stop.unwrap_or(t1);
         self.derivative_or_eval(sys);
         self.stats.rhs_calls += 3;
         let (y0, f0) = (&self.y, &self.f);
@@ -467,21 +572,24 @@ impl<const N: usize> Stepper<N> {
             return Err(OdeError::NonFinite { t: self.t });
         }
         self.commit(t1, y1, q1);
-        Ok(StepOutcome::Advanced { t: t1 })
+        Ok(self.advanced(stop.is_some()))
     }
 
     /// Checks the trial step for crossings (with the optional scan), locates
-    /// the earliest one, and commits.
+    /// the earliest one, and commits. Inlined into `step`, its one caller: a call
+    /// here costs some 45 instructions a step (callgrind).
+    #[inline(always)]
     fn find_event<S: System<N>>(
         &mut self,
         sys: &mut S,
         start: &Start<N>,
         prop: Propagation,
-        tau: f64,
+        end: Ends,
         y1: SVector<f64, N>,
         q1: SVector<f64, N>,
     ) -> Result<StepOutcome, OdeError> {
-        self.eval_events(sys, start.t, start.t + tau, &y1, Buf::Hi)?;
+        let tau = end.tau;
+        self.eval_events(sys, start.t, end.t1, &y1, Buf::Hi)?;
         let (mut lo, mut hi, mut y_hi, mut q_hi) = (0.0, tau, y1, q1);
         self.g_lo.copy_from_slice(&self.g);
         let m_scan = self.options.scan_substeps;
@@ -506,8 +614,8 @@ impl<const N: usize> Stepper<N> {
         if !any_crossed(&self.g, &self.g_hi) {
             std::mem::swap(&mut self.g, &mut self.g_hi);
             self.crossed.fill(false);
-            self.commit(start.t + tau, y1, q1);
-            return Ok(StepOutcome::Advanced { t: self.t });
+            self.commit(end.t1, y1, q1);
+            return Ok(self.advanced(end.stop));
         }
         let tol = self.options.event_time_tol * tau;
         (hi, y_hi, q_hi) = self.locate(sys, start, prop, tol, lo, hi, y_hi, q_hi)?;
@@ -526,7 +634,13 @@ impl<const N: usize> Stepper<N> {
             }
         }
         std::mem::swap(&mut self.g, &mut self.g_hi);
-        self.commit(start.t + hi, y_hi, q_hi);
+        // A landing at the step's end is the end's time (the stop time, if it is one).
+        #[allow(
+            clippy::float_cmp,
+            reason = "the bracket's hi is τ itself until it moves"
+        )]
+        let at_end = hi == tau;
+        self.commit(if at_end { end.t1 } else { start.t + hi }, y_hi, q_hi);
         self.stats.events += 1;
         self.guard_chatter(index)?;
         Ok(StepOutcome::Event { index, t: self.t })
@@ -672,6 +786,7 @@ impl<const N: usize> Stepper<N> {
         }
     }
 
+    #[inline(always)]
     fn eval_events<S: System<N>>(
         &mut self,
         sys: &mut S,

@@ -15,11 +15,15 @@ fn run(opts: StepperOptions<2>, h: f64, t_end: f64) -> (Vec<f64>, f64, SVector<f
     let mut sys = Bounce::baseline();
     let y0 = sys.y0();
     let mut s = Stepper::new(&mut sys, 0.0, y0, opts).unwrap();
+    s.set_stop_time(t_end).unwrap();
     let mut events = Vec::new();
-    while s.t() < t_end {
-        let hs = h.min(t_end - s.t());
-        match s.step(&mut sys, hs).unwrap() {
+    loop {
+        match s.step(&mut sys, h).unwrap() {
             StepOutcome::Advanced { .. } => {}
+            StepOutcome::StopReached { t } => {
+                assert_eq!(t.to_bits(), t_end.to_bits());
+                break;
+            }
             StepOutcome::Event { index, t } => {
                 assert_eq!(index, 0);
                 // The stepper stops on the function's new side: switch to it.

@@ -161,7 +161,7 @@ fn chattering_is_an_error_naming_time_and_event() {
     let err = loop {
         match s.step(&mut sys, 0.7e-12) {
             Ok(StepOutcome::Event { .. }) => events += 1,
-            Ok(StepOutcome::Advanced { .. }) => {}
+            Ok(StepOutcome::Advanced { .. } | StepOutcome::StopReached { .. }) => {}
             Err(e) => break e,
         }
         assert!(events <= 200, "no error after {events} events");

@@ -109,6 +109,7 @@ proptest! {
                     prop_assert_ne!(sys.g(s.y()) > 0.0, side0);
                     prop_assert!(t > t0 && t - t0 <= h * (1.0 + 1e-12));
                 }
+                Ok(StepOutcome::StopReached { .. }) => prop_assert!(false, "no stop time was set"),
                 // Linear systems with |A| ≤ 2 over ≤ 18 s stay far from overflow;
                 // only the chatter guard could end the run (a start on g = 0).
                 Err(e) => prop_assert!(false, "{e:?}"),
