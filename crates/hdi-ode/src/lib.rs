@@ -86,6 +86,7 @@
 //! - Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4 (step-size control).
 
 mod error;
+mod event;
 mod gill;
 mod hermite;
 mod options;
@@ -94,6 +95,7 @@ mod stepper;
 mod system;
 
 pub use error::OdeError;
+pub use event::{Crossing, Direction, EventSpec};
 pub use gill::{
     GILL_A, GILL_B, GILL_C, GILL_REG_A, GILL_REG_B, GILL_REG_C, gill_step, gill_step_register,
     gill_step_register_with_derivative, gill_step_with_derivative,

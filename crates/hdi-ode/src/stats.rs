@@ -11,8 +11,10 @@ pub struct Stats {
     pub rhs_calls: u64,
     /// Evaluations of the event functions (one call fills all of them).
     pub event_calls: u64,
-    /// Events located (steps that ended on a crossing).
+    /// Terminal events located (steps that ended on a crossing).
     pub events: u64,
+    /// Passing (non-terminal) crossings located inside steps that went on.
+    pub passed: u64,
     /// Re-integrated trial steps spent locating events (root finder or bisection).
     pub refinements: u64,
     /// Re-integrated sub-steps spent by the sub-sampled sign scan.

@@ -2,8 +2,8 @@
 
 use crate::gill::{gill_step_register_with_derivative, gill_step_with_derivative};
 use crate::{
-    AdaptiveOptions, DenseStep, ErrorNorm, GillForm, Locator, OdeError, Stats, StepControl,
-    StepperOptions, System,
+    AdaptiveOptions, Crossing, DenseStep, ErrorNorm, EventSpec, GillForm, Locator, OdeError, Stats,
+    StepControl, StepperOptions, System,
 };
 use nalgebra::SVector;
 
@@ -107,8 +107,22 @@ pub struct Stepper<const N: usize> {
     g_lo: Vec<f64>,
     g_hi: Vec<f64>,
     g_mid: Vec<f64>,
-    /// Which functions crossed in the last step (all false after an advance).
+    /// Scratch: event values where the step lands, while passing crossings are located.
+    g_land: Vec<f64>,
+    /// Which terminal functions crossed in the last step (all false after an advance).
     crossed: Vec<bool>,
+    /// Whether any of `crossed` may be true.
+    any_crossed: bool,
+    /// The specs of the event functions, read from the system at construction and at
+    /// every refresh.
+    specs: Vec<EventSpec>,
+    /// Every spec is the default (either direction, terminal): the plain side test.
+    plain: bool,
+    /// Some function is terminal; some function is passing.
+    has_terminal: bool,
+    has_passing: bool,
+    /// Passing crossings located in the last step, in time order.
+    passed: Vec<Crossing<N>>,
     /// Ring of the last event times, for the chatter guard.
     chatter: Vec<f64>,
     chatter_next: usize,
@@ -180,7 +194,14 @@ impl<const N: usize> Stepper<N> {
             g_lo: vec![0.0; m],
             g_hi: vec![0.0; m],
             g_mid: vec![0.0; m],
+            g_land: vec![0.0; m],
             crossed: vec![false; m],
+            any_crossed: false,
+            specs: vec![EventSpec::default(); m],
+            plain: true,
+            has_terminal: m > 0,
+            has_passing: false,
+            passed: Vec::with_capacity(m),
             chatter: Vec::with_capacity(options.chatter_max_events),
             chatter_next: 0,
             h_next,
@@ -189,6 +210,7 @@ impl<const N: usize> Stepper<N> {
             stats: Stats::default(),
         };
         if m > 0 {
+            s.read_specs(sys);
             sys.events(t0, &y0, &mut s.g);
             s.stats.event_calls += 1;
             if !all_finite(&s.g) {
@@ -226,8 +248,23 @@ impl<const N: usize> Stepper<N> {
         &self.g
     }
 
-    /// Indices of the event functions that changed side in the last step
-    /// (empty after an [`StepOutcome::Advanced`]).
+    /// The passing (non-terminal) crossings located in the last step, in time order
+    /// (empty after a step without one). The step went on through them.
+    #[inline]
+    #[must_use]
+    pub fn passed(&self) -> &[Crossing<N>] {
+        &self.passed
+    }
+
+    /// The specs of the event functions, as last read from the system.
+    #[inline]
+    #[must_use]
+    pub fn event_specs(&self) -> &[EventSpec] {
+        &self.specs
+    }
+
+    /// Indices of the terminal event functions that changed side (in their direction)
+    /// at the last step's landing (empty after a step that did not end on an event).
     pub fn crossed(&self) -> impl Iterator<Item = usize> + '_ {
         self.crossed
             .iter()
@@ -349,9 +386,21 @@ impl<const N: usize> Stepper<N> {
         self.keep_end();
         self.f_valid = false;
         if sys.event_count() == self.g.len() && !self.g.is_empty() {
+            self.read_specs(sys);
             sys.events(self.t, &self.y, &mut self.g);
             self.stats.event_calls += 1;
         }
+    }
+
+    /// Reads the event specs from the system (the count is checked by the caller).
+    fn read_specs<S: System<N>>(&mut self, sys: &S) {
+        for (j, spec) in self.specs.iter_mut().enumerate() {
+            *spec = sys.event_spec(j);
+        }
+        let default = EventSpec::default();
+        self.plain = self.specs.iter().all(|s| *s == default);
+        self.has_terminal = self.specs.iter().any(|s| s.terminal);
+        self.has_passing = self.specs.iter().any(|s| !s.terminal);
     }
 
     /// Replaces the state at the current time by `y` (a jump: an impact's restitution,
@@ -377,6 +426,7 @@ impl<const N: usize> Stepper<N> {
         self.q = SVector::zeros();
         self.f_valid = false;
         if !self.g.is_empty() && sys.event_count() == self.g.len() {
+            self.read_specs(sys);
             sys.events(self.t, &y, &mut self.g);
             self.stats.event_calls += 1;
             if !all_finite(&self.g) {
@@ -575,9 +625,10 @@ impl<const N: usize> Stepper<N> {
         Ok(self.advanced(stop.is_some()))
     }
 
-    /// Checks the trial step for crossings (with the optional scan), locates
-    /// the earliest one, and commits. Inlined into `step`, its one caller: a call
-    /// here costs some 45 instructions a step (callgrind).
+    /// Checks the trial step for crossings (with the optional scan), locates the
+    /// earliest terminal one and every passing one before it, and commits. Inlined
+    /// into `step`, its one caller: a call here costs some 45 instructions a step
+    /// (callgrind).
     #[inline(always)]
     fn find_event<S: System<N>>(
         &mut self,
@@ -589,11 +640,13 @@ impl<const N: usize> Stepper<N> {
         q1: SVector<f64, N>,
     ) -> Result<StepOutcome, OdeError> {
         let tau = end.tau;
+        self.passed.clear();
         self.eval_events(sys, start.t, end.t1, &y1, Buf::Hi)?;
         let (mut lo, mut hi, mut y_hi, mut q_hi) = (0.0, tau, y1, q1);
-        self.g_lo.copy_from_slice(&self.g);
         let m_scan = self.options.scan_substeps;
-        if m_scan > 1 {
+        let scanning = m_scan > 1 && self.has_terminal;
+        if scanning {
+            self.g_lo.copy_from_slice(&self.g);
             for k in 1..m_scan {
                 let tk = tau * (k as f64) / (m_scan as f64);
                 let (yk, qk) = propagate(sys, self.options.form, prop, start, tk, &mut self.stats);
@@ -602,7 +655,7 @@ impl<const N: usize> Stepper<N> {
                     return Err(OdeError::NonFinite { t: start.t });
                 }
                 self.eval_events(sys, start.t, start.t + tk, &yk, Buf::Mid)?;
-                if any_crossed(&self.g, &self.g_mid) {
+                if self.any_fires(Watch::Terminal, &self.g, &self.g_mid) {
                     std::mem::swap(&mut self.g_hi, &mut self.g_mid);
                     (hi, y_hi, q_hi) = (tk, yk, qk);
                     break;
@@ -611,50 +664,157 @@ impl<const N: usize> Stepper<N> {
                 lo = tk;
             }
         }
-        if !any_crossed(&self.g, &self.g_hi) {
+        let terminal = self.any_fires(Watch::Terminal, &self.g, &self.g_hi);
+        let passing = self.has_passing && self.any_passing(&self.g, &self.g_hi);
+        if !terminal && !passing {
             std::mem::swap(&mut self.g, &mut self.g_hi);
-            self.crossed.fill(false);
+            self.clear_crossed();
             self.commit(end.t1, y1, q1);
             return Ok(self.advanced(end.stop));
         }
         let tol = self.options.event_time_tol * tau;
-        (hi, y_hi, q_hi) = self.locate(sys, start, prop, tol, lo, hi, y_hi, q_hi)?;
-        // The event: which functions crossed, and the earliest of them.
         let mut index = 0;
-        let mut s_min = f64::INFINITY;
-        for j in 0..self.g.len() {
-            let c = side(self.g[j]) != side(self.g_hi[j]);
-            self.crossed[j] = c;
-            if c {
-                let s = secant_fraction(self.g_lo[j], self.g_hi[j]);
-                if s < s_min {
-                    s_min = s;
-                    index = j;
+        if terminal {
+            if !scanning {
+                self.g_lo.copy_from_slice(&self.g);
+            }
+            (hi, y_hi, q_hi) =
+                self.locate(sys, start, prop, Watch::Terminal, tol, lo, hi, y_hi, q_hi)?;
+            // The event: which terminal functions crossed, and the earliest of them.
+            let mut s_min = f64::INFINITY;
+            self.any_crossed = true;
+            for j in 0..self.g.len() {
+                let c = self.fires(Watch::Terminal, j, self.g[j], self.g_hi[j]);
+                self.crossed[j] = c;
+                if c {
+                    let s = secant_fraction(self.g_lo[j], self.g_hi[j]);
+                    if s < s_min {
+                        s_min = s;
+                        index = j;
+                    }
                 }
             }
+        } else {
+            // No terminal crossing: the step goes to its end (the scan, which looks for
+            // terminal crossings only, found none either, so `g_hi` holds the end's).
+            (hi, y_hi, q_hi) = (tau, y1, q1);
+            self.clear_crossed();
         }
-        std::mem::swap(&mut self.g, &mut self.g_hi);
         // A landing at the step's end is the end's time (the stop time, if it is one).
         #[allow(
             clippy::float_cmp,
             reason = "the bracket's hi is τ itself until it moves"
         )]
         let at_end = hi == tau;
-        self.commit(if at_end { end.t1 } else { start.t + hi }, y_hi, q_hi);
+        let t_land = if at_end { end.t1 } else { start.t + hi };
+        if self.has_passing {
+            self.locate_passing(sys, start, prop, tol, (hi, t_land), y_hi, q_hi)?;
+        }
+        std::mem::swap(&mut self.g, &mut self.g_hi);
+        self.commit(t_land, y_hi, q_hi);
+        if !terminal {
+            return Ok(self.advanced(end.stop));
+        }
         self.stats.events += 1;
         self.guard_chatter(index)?;
         Ok(StepOutcome::Event { index, t: self.t })
     }
 
-    /// Shrinks the bracket \[lo, hi\] (no crossing at lo, one at hi) to width
-    /// ≤ tol; returns hi and the state there. Event values at the ends stay
-    /// in `g_lo`, `g_hi`.
+    /// Locates every passing crossing between the step's start and its landing at
+    /// `hi` (time `t_land`, state `y_land`), each in its own bracket from the start;
+    /// leaves the event values at the landing in `g_hi`.
+    #[allow(clippy::too_many_arguments)]
+    fn locate_passing<S: System<N>>(
+        &mut self,
+        sys: &mut S,
+        start: &Start<N>,
+        prop: Propagation,
+        tol: f64,
+        (hi, t_land): (f64, f64),
+        y_land: SVector<f64, N>,
+        q_land: SVector<f64, N>,
+    ) -> Result<(), OdeError> {
+        self.g_land.copy_from_slice(&self.g_hi);
+        for j in 0..self.g.len() {
+            let spec = self.specs[j];
+            if spec.terminal || !spec.direction.fires(self.g[j], self.g_land[j]) {
+                continue;
+            }
+            self.g_lo.copy_from_slice(&self.g);
+            self.g_hi.copy_from_slice(&self.g_land);
+            let (tj, yj, _) = self.locate(
+                sys,
+                start,
+                prop,
+                Watch::One(j),
+                tol,
+                0.0,
+                hi,
+                y_land,
+                q_land,
+            )?;
+            #[allow(clippy::float_cmp, reason = "hi is the landing itself until it moves")]
+            let t = if tj == hi { t_land } else { start.t + tj };
+            self.passed.push(Crossing { index: j, t, y: yj });
+            self.stats.passed += 1;
+        }
+        self.passed.sort_by(|a, b| a.t.total_cmp(&b.t));
+        self.g_hi.copy_from_slice(&self.g_land);
+        Ok(())
+    }
+
+    /// Clears the terminal crossings of the last step, if there were any (a `memset`
+    /// call a step otherwise).
+    #[inline(always)]
+    fn clear_crossed(&mut self) {
+        if self.any_crossed {
+            self.crossed.fill(false);
+            self.any_crossed = false;
+        }
+    }
+
+    /// Whether function `j` going from `a` to `b` is a crossing that `w` watches.
+    #[inline(always)]
+    fn fires(&self, w: Watch, j: usize, a: f64, b: f64) -> bool {
+        if self.plain && matches!(w, Watch::Terminal) {
+            return side(a) != side(b);
+        }
+        let spec = self.specs[j];
+        let watched = match w {
+            Watch::Terminal => spec.terminal,
+            Watch::One(k) => j == k,
+        };
+        watched && spec.direction.fires(a, b)
+    }
+
+    /// Whether any function that `w` watches crosses from `a` to `b` (inlined: in the
+    /// plain case it is the side test of every step's end).
+    #[inline(always)]
+    fn any_fires(&self, w: Watch, a: &[f64], b: &[f64]) -> bool {
+        if self.plain && matches!(w, Watch::Terminal) {
+            return any_crossed(a, b);
+        }
+        (0..a.len()).any(|j| self.fires(w, j, a[j], b[j]))
+    }
+
+    /// Whether any passing function crosses from `a` to `b`.
+    fn any_passing(&self, a: &[f64], b: &[f64]) -> bool {
+        self.specs
+            .iter()
+            .zip(a.iter().zip(b))
+            .any(|(spec, (&x, &y))| !spec.terminal && spec.direction.fires(x, y))
+    }
+
+    /// Shrinks the bracket \[lo, hi\] (no crossing that `watch` watches at lo, one at
+    /// hi) to width ≤ tol; returns hi and the state there. Event values at the ends
+    /// stay in `g_lo`, `g_hi`.
     #[allow(clippy::too_many_arguments)]
     fn locate<S: System<N>>(
         &mut self,
         sys: &mut S,
         start: &Start<N>,
         prop: Propagation,
+        watch: Watch,
         tol: f64,
         mut lo: f64,
         mut hi: f64,
@@ -681,7 +841,7 @@ impl<const N: usize> Stepper<N> {
                 Locator::Illinois => {
                     let mut s_min: f64 = 1.0;
                     for j in 0..self.g.len() {
-                        if side(self.g[j]) != side(self.g_hi[j]) {
+                        if self.fires(watch, j, self.g[j], self.g_hi[j]) {
                             s_min = s_min
                                 .min(secant_fraction(w_lo * self.g_lo[j], w_hi * self.g_hi[j]));
                         }
@@ -703,7 +863,7 @@ impl<const N: usize> Stepper<N> {
                 return Err(OdeError::NonFinite { t: start.t });
             }
             self.eval_events(sys, start.t, start.t + mid, &ym, Buf::Mid)?;
-            if any_crossed(&self.g, &self.g_mid) {
+            if self.any_fires(watch, &self.g, &self.g_mid) {
                 hi = mid;
                 std::mem::swap(&mut self.g_hi, &mut self.g_mid);
                 (y_hi, q_hi) = (ym, qm);
@@ -848,6 +1008,14 @@ impl<const N: usize> Stepper<N> {
         }
         Ok(())
     }
+}
+
+/// Which functions a bracket search looks at: the terminal ones (the step lands on
+/// the earliest), or one passing function.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Watch {
+    Terminal,
+    One(usize),
 }
 
 #[derive(Clone, Copy)]

@@ -2,6 +2,8 @@
 
 use nalgebra::SVector;
 
+use crate::EventSpec;
+
 /// A fixed-size ODE system `y' = f(t, y)` with optional switching (event) functions.
 ///
 /// [`rhs`](System::rhs) and [`events`](System::events) take `&mut self`, so a system
@@ -31,4 +33,14 @@ pub trait System<const N: usize> {
     /// Switching functions at (t, y) under the system's current discrete state;
     /// `g.len() == event_count()`.
     fn events(&mut self, _t: f64, _y: &SVector<f64, N>, _g: &mut [f64]) {}
+
+    /// How the crossings of switching function `index` are treated: their direction,
+    /// and whether they end the step ([`EventSpec`]). The default, either direction and
+    /// terminal, stops the step on every change of side. The stepper reads the specs
+    /// when it is built and at every [`refresh_events`](crate::Stepper::refresh_events)
+    /// or [`set_state`](crate::Stepper::set_state), so they may follow the discrete
+    /// state.
+    fn event_spec(&self, _index: usize) -> EventSpec {
+        EventSpec::default()
+    }
 }
