@@ -35,7 +35,8 @@ pub enum OdeError {
         /// The valid range, in words.
         range: &'static str,
     },
-    /// More than `chatter_max_events` events fell inside `chatter_window`.
+    /// More terminal events than the chatter guard allows fell inside its window
+    /// ([`ChatterGuard`](crate::ChatterGuard)).
     #[error(
         "chattering: {count} events within {window} s, the last one of event function {index} at t = {t} s"
     )]
@@ -44,9 +45,10 @@ pub enum OdeError {
         t: f64,
         /// Index of the event function that crossed last.
         index: usize,
-        /// Number of events inside the window (`chatter_max_events + 1`).
+        /// Number of events inside the window (the guard's `max_events + 1`).
         count: usize,
-        /// The guard's time window \[s\].
+        /// The guard's time window \[s\]: its `window`, or `steps · τ` for the
+        /// relative guard.
         window: f64,
     },
     /// The state, its derivative or an event value became NaN or infinite.

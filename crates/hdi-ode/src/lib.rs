@@ -101,7 +101,9 @@ pub use gill::{
     gill_step_register_with_derivative, gill_step_with_derivative,
 };
 pub use hermite::{CubicHermite, DenseStep, hermite};
-pub use options::{AdaptiveOptions, ErrorNorm, GillForm, Locator, StepControl, StepperOptions};
+pub use options::{
+    AdaptiveOptions, ChatterGuard, ErrorNorm, GillForm, Locator, StepControl, StepperOptions,
+};
 pub use stats::Stats;
 pub use stepper::{StepOutcome, Stepper};
 pub use system::System;

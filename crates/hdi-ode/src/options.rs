@@ -165,6 +165,99 @@ pub enum StepControl<const N: usize> {
     Adaptive(AdaptiveOptions<N>),
 }
 
+/// The chatter guard: an error, never a hang, when terminal events come too densely
+/// for the run to make progress (a Zeno system such as a ball bouncing with
+/// restitution, or a regime that switches back and forth).
+///
+/// The default counts in steps, not seconds: more than 200 terminal events while time
+/// advanced by less than one trial step is chattering at any time scale, the
+/// nanosecond bounces of a slider's pads as much as a ball's bounces over seconds. A
+/// guard in absolute time ([`ChatterGuard::Window`]) suits a model whose time scale is
+/// known (the slider sets model.md §8's 200 events within 1 ns). Passing events are not
+/// counted: they do not stop steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ChatterGuard {
+    /// No guard.
+    Off,
+    /// More than `max_events` terminal events within `window` seconds is an error.
+    Window {
+        /// Events allowed inside the window \[-\]; ≥ 1.
+        max_events: usize,
+        /// The window \[s\]; finite and ≥ 0.
+        window: f64,
+    },
+    /// More than `max_events` terminal events within `steps` trial steps is an error:
+    /// the window is `steps · τ`, τ the trial step of the step that lands the event
+    /// (the caller's h under fixed control, the controller's try under adaptive
+    /// control, before the event cuts it).
+    Relative {
+        /// Events allowed inside the window \[-\]; ≥ 1.
+        max_events: usize,
+        /// Length of the window in trial steps \[-\]; finite and > 0.
+        steps: f64,
+    },
+}
+
+impl Default for ChatterGuard {
+    /// [`ChatterGuard::Relative`]: more than 200 events within one trial step.
+    fn default() -> Self {
+        ChatterGuard::Relative {
+            max_events: 200,
+            steps: 1.0,
+        }
+    }
+}
+
+impl ChatterGuard {
+    /// Checks the fields against their documented ranges.
+    ///
+    /// # Errors
+    /// [`OdeError::InvalidOption`] naming `chatter.max_events`, `chatter.window` or
+    /// `chatter.steps`.
+    pub fn validate(&self) -> Result<(), OdeError> {
+        let option = |name, value, range| Err(OdeError::InvalidOption { name, value, range });
+        match *self {
+            ChatterGuard::Off => Ok(()),
+            ChatterGuard::Window { max_events, window } => {
+                if max_events == 0 {
+                    return option(
+                        "chatter.max_events",
+                        0.0,
+                        ">= 1 (ChatterGuard::Off for none)",
+                    );
+                }
+                if !(window >= 0.0 && window.is_finite()) {
+                    return option("chatter.window", window, "finite and >= 0 s");
+                }
+                Ok(())
+            }
+            ChatterGuard::Relative { max_events, steps } => {
+                if max_events == 0 {
+                    return option(
+                        "chatter.max_events",
+                        0.0,
+                        ">= 1 (ChatterGuard::Off for none)",
+                    );
+                }
+                if !(steps > 0.0 && steps.is_finite()) {
+                    return option("chatter.steps", steps, "finite and > 0");
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// The number of events the guard keeps (0 when off).
+    pub(crate) fn capacity(&self) -> usize {
+        match *self {
+            ChatterGuard::Off => 0,
+            ChatterGuard::Window { max_events, .. } | ChatterGuard::Relative { max_events, .. } => {
+                max_events
+            }
+        }
+    }
+}
+
 /// Options of a [`Stepper`](crate::Stepper).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepperOptions<const N: usize> {
@@ -179,11 +272,9 @@ pub struct StepperOptions<const N: usize> {
     /// function inside a step are caught when a sample falls between them.
     /// 0 or 1 = off (default 0).
     pub scan_substeps: usize,
-    /// Chatter guard: more than this many events within `chatter_window` is an
-    /// error; default 200 (model.md §8); 0 = guard off.
-    pub chatter_max_events: usize,
-    /// Chatter guard window \[s\]; default 1e-9 (model.md §8); finite and ≥ 0.
-    pub chatter_window: f64,
+    /// Chatter guard; default [`ChatterGuard::Relative`], more than 200 terminal
+    /// events within one trial step.
+    pub chatter: ChatterGuard,
     /// Fixed or adaptive steps; default [`StepControl::Fixed`].
     pub control: StepControl<N>,
     /// Gill form; default [`GillForm::Butcher`].
@@ -196,8 +287,7 @@ impl<const N: usize> Default for StepperOptions<N> {
             locator: Locator::Illinois,
             event_time_tol: 1e-6,
             scan_substeps: 0,
-            chatter_max_events: 200,
-            chatter_window: 1e-9,
+            chatter: ChatterGuard::default(),
             control: StepControl::Fixed,
             form: GillForm::Butcher,
         }
@@ -218,13 +308,7 @@ impl<const N: usize> StepperOptions<N> {
                 range: "(0, 1): relative to the step, below the step",
             });
         }
-        if !(self.chatter_window >= 0.0 && self.chatter_window.is_finite()) {
-            return Err(OdeError::InvalidOption {
-                name: "chatter_window",
-                value: self.chatter_window,
-                range: "finite and >= 0 s",
-            });
-        }
+        self.chatter.validate()?;
         if let StepControl::Adaptive(a) = &self.control {
             a.validate()?;
         }

@@ -2,8 +2,8 @@
 
 use crate::gill::{gill_step_register_with_derivative, gill_step_with_derivative};
 use crate::{
-    AdaptiveOptions, Crossing, DenseStep, ErrorNorm, EventSpec, GillForm, Locator, OdeError, Stats,
-    StepControl, StepperOptions, System,
+    AdaptiveOptions, ChatterGuard, Crossing, DenseStep, ErrorNorm, EventSpec, GillForm, Locator,
+    OdeError, Stats, StepControl, StepperOptions, System,
 };
 use nalgebra::SVector;
 
@@ -202,7 +202,7 @@ impl<const N: usize> Stepper<N> {
             has_terminal: m > 0,
             has_passing: false,
             passed: Vec::with_capacity(m),
-            chatter: Vec::with_capacity(options.chatter_max_events),
+            chatter: Vec::with_capacity(options.chatter.capacity()),
             chatter_next: 0,
             h_next,
             t_stop: None,
@@ -716,7 +716,7 @@ impl<const N: usize> Stepper<N> {
             return Ok(self.advanced(end.stop));
         }
         self.stats.events += 1;
-        self.guard_chatter(index)?;
+        self.guard_chatter(index, tau)?;
         Ok(StepOutcome::Event { index, t: self.t })
     }
 
@@ -983,11 +983,14 @@ impl<const N: usize> Stepper<N> {
         self.stats.steps += 1;
     }
 
-    fn guard_chatter(&mut self, index: usize) -> Result<(), OdeError> {
-        let cap = self.options.chatter_max_events;
-        if cap == 0 {
-            return Ok(());
-        }
+    /// Counts a terminal event at the current time against the guard; `tau` is the
+    /// trial step that landed it \[s\].
+    fn guard_chatter(&mut self, index: usize, tau: f64) -> Result<(), OdeError> {
+        let (cap, window) = match self.options.chatter {
+            ChatterGuard::Off => return Ok(()),
+            ChatterGuard::Window { max_events, window } => (max_events, window),
+            ChatterGuard::Relative { max_events, steps } => (max_events, steps * tau),
+        };
         let t = self.t;
         if self.chatter.len() < cap {
             self.chatter.push(t);
@@ -997,7 +1000,6 @@ impl<const N: usize> Stepper<N> {
         let oldest = self.chatter[self.chatter_next];
         self.chatter[self.chatter_next] = t;
         self.chatter_next = (self.chatter_next + 1) % cap;
-        let window = self.options.chatter_window;
         if t - oldest <= window {
             return Err(OdeError::Chattering {
                 t,

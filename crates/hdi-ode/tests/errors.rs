@@ -4,7 +4,8 @@ mod common;
 
 use common::Oscillator;
 use hdi_ode::{
-    AdaptiveOptions, OdeError, StepControl, StepOutcome, Stepper, StepperOptions, System,
+    AdaptiveOptions, ChatterGuard, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
+    System,
 };
 use nalgebra::SVector;
 
@@ -77,14 +78,45 @@ fn bad_options_are_typed_errors_naming_the_field() {
     assert_eq!(name_of(ad(&|a| a.h_min = -1.0)), "h_min");
     assert_eq!(name_of(ad(&|a| a.h_init = 0.0)), "h_init");
     assert!(ad(&|_| ()).is_none());
-    let window = StepperOptions::<2> {
-        chatter_window: f64::NAN,
+    let guard = |chatter| StepperOptions::<2> {
+        chatter,
         ..StepperOptions::default()
     };
-    assert_eq!(
-        name_of(Stepper::new(&mut sys, 0.0, y0, window).err()),
-        "chatter_window"
-    );
+    for (chatter, name) in [
+        (
+            ChatterGuard::Window {
+                max_events: 200,
+                window: f64::NAN,
+            },
+            "chatter.window",
+        ),
+        (
+            ChatterGuard::Window {
+                max_events: 0,
+                window: 1e-9,
+            },
+            "chatter.max_events",
+        ),
+        (
+            ChatterGuard::Relative {
+                max_events: 200,
+                steps: 0.0,
+            },
+            "chatter.steps",
+        ),
+        (
+            ChatterGuard::Relative {
+                max_events: 0,
+                steps: 1.0,
+            },
+            "chatter.max_events",
+        ),
+    ] {
+        assert_eq!(
+            name_of(Stepper::new(&mut sys, 0.0, y0, guard(chatter)).err()),
+            name
+        );
+    }
     assert!(matches!(
         Stepper::new(
             &mut sys,
@@ -151,12 +183,23 @@ impl System<1> for Chatter {
     }
 }
 
+/// The slider's guard, in absolute time: 200 events within 1 ns (model.md §8).
+fn window_guard() -> StepperOptions<1> {
+    StepperOptions {
+        chatter: ChatterGuard::Window {
+            max_events: 200,
+            window: 1e-9,
+        },
+        ..StepperOptions::default()
+    }
+}
+
 #[test]
 fn chattering_is_an_error_naming_time_and_event() {
     // one crossing every 1 ps: 201 events within 1 ns after ~0.2 ns
     let mut sys = Chatter { p: 1e-12 };
     let y0 = SVector::<f64, 1>::new(0.5e-12);
-    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
+    let mut s = Stepper::new(&mut sys, 0.0, y0, window_guard()).unwrap();
     let mut events = 0;
     let err = loop {
         match s.step(&mut sys, 0.7e-12) {
@@ -182,7 +225,7 @@ fn chattering_is_an_error_naming_time_and_event() {
     }
     // ... and sparse events never trip it
     let mut sys = Chatter { p: 1e-8 };
-    let mut s = Stepper::new(&mut sys, 0.0, y0, StepperOptions::default()).unwrap();
+    let mut s = Stepper::new(&mut sys, 0.0, y0, window_guard()).unwrap();
     for _ in 0..4000 {
         s.step(&mut sys, 0.7e-9).unwrap();
     }

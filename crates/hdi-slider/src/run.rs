@@ -3,8 +3,8 @@
 
 use hdi_forces::Regime;
 use hdi_ode::{
-    AdaptiveOptions, CubicHermite, GillForm, OdeError, StepControl, StepOutcome, Stepper,
-    StepperOptions,
+    AdaptiveOptions, ChatterGuard, CubicHermite, GillForm, OdeError, StepControl, StepOutcome,
+    Stepper, StepperOptions,
 };
 use hdi_surface::HeightField;
 
@@ -234,8 +234,11 @@ impl<'a> Runner<'a> {
         StepperOptions {
             locator: v.locator,
             event_time_tol: v.event_tolerance,
-            chatter_max_events: v.chatter_max_events,
-            chatter_window: v.chatter_window,
+            // model.md §8's guard, in absolute time: the slider's time scale is known.
+            chatter: ChatterGuard::Window {
+                max_events: v.chatter_max_events,
+                window: v.chatter_window,
+            },
             control,
             form: GillForm::Butcher,
             ..StepperOptions::default()
