@@ -76,14 +76,15 @@ struct Start<const N: usize> {
 
 /// A Runge–Kutta–Gill stepper with event location.
 ///
-/// It owns t, y (and Gill's register q), the event values at the current point
-/// and the work counters; [`step`](Self::step) takes one step and says whether
-/// it advanced or stopped on an event, so that the caller can switch its
-/// system's discrete state and go on (after
-/// [`refresh_events`](Self::refresh_events)).
+/// It owns t, y (and Gill's register q), the event values at the current point, the
+/// last step's ends for its dense output, an optional stop time and the work counters;
+/// [`step`](Self::step) takes one step and says whether it advanced, stopped on an
+/// event or reached the stop time, so that the caller can switch its system's discrete
+/// state and go on (after [`refresh_events`](Self::refresh_events)), or apply a jump
+/// ([`set_state`](Self::set_state)).
 ///
-/// No heap is touched after [`new`](Self::new): the event buffers and the
-/// chatter guard's ring are allocated there, once.
+/// No heap is touched after [`new`](Self::new): the event buffers, the list of passing
+/// crossings and the chatter guard's ring are allocated there, once.
 #[derive(Debug, Clone)]
 pub struct Stepper<const N: usize> {
     t: f64,
@@ -482,13 +483,15 @@ impl<const N: usize> Stepper<N> {
     ///
     /// Fixed control tries exactly `h` (or the step to the stop time, if shorter).
     /// Adaptive control takes `h` as an upper bound (the caller uses it to land on
-    /// breakpoints), uses
-    /// the controller's proposal when that is smaller, and retries rejected
-    /// tries. Either way, if any event function changes side over the
-    /// accepted trial step, the step is refined onto the earliest crossing
-    /// and the stepper stops just past it (bracket width ≤ event_time_tol·h,
+    /// breakpoints), uses the controller's proposal when that is smaller, and retries
+    /// rejected tries. Either way, if a terminal event function changes side (in its
+    /// direction) over the accepted trial step, the step is refined onto the earliest
+    /// crossing and the stepper stops just past it (bracket width ≤ event_time_tol·h,
     /// the crossed function already on its new side), returning
-    /// [`StepOutcome::Event`].
+    /// [`StepOutcome::Event`]. Passing functions that change side before the step's
+    /// end (or its landing) are located the same way and reported in
+    /// [`passed`](Self::passed); a step that ends on the stop time returns
+    /// [`StepOutcome::StopReached`].
     ///
     /// # Errors
     /// [`OdeError::InvalidStep`] for a non-finite or non-positive `h`;
