@@ -3,6 +3,7 @@
 //! Run: `cargo bench -p hdi-suite --bench layers -- --warm-up-time 1 --measurement-time 3`.
 
 use std::hint::black_box;
+use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hdi_forces::Regime;
@@ -15,10 +16,11 @@ const DX: f64 = 2e-6;
 /// Disk velocity V \[m/s\] of the baseline (model.md §10): the sample walk's speed.
 const V: f64 = 10.0;
 
-/// The baseline random disk (λ* = 10, 4800 × 500 for 0.8 ms) and its parameters.
-fn baseline() -> (Params, Disk) {
+/// The baseline random disk (λ* = 10, 4800 × 500 for 0.8 ms) and its parameters; the
+/// disk is shared by the benches' sliders.
+fn baseline() -> (Params, Arc<Disk>) {
     let p = Params::paper_baseline();
-    let disk = build_disk(&p).unwrap();
+    let disk = Arc::new(build_disk(&p).unwrap());
     (p, disk)
 }
 
@@ -43,6 +45,7 @@ fn generation(c: &mut Criterion) {
 
 fn sample(c: &mut Criterion) {
     let (_, disk) = baseline();
+    let disk: &Disk = &disk;
     // Walk along X as a pad does at V over steps of 0.1 ns (the paper's contact step),
     // so that each call sees a new point, as in a run.
     let mut x = 0.0;
@@ -56,7 +59,7 @@ fn sample(c: &mut Criterion) {
 
 fn force(c: &mut Criterion) {
     let (p, disk) = baseline();
-    let sys = Tripad::new(&p, &disk).unwrap();
+    let sys = Tripad::new(&p, disk).unwrap();
     let law = sys.laws()[0];
     let state = hdi_forces::PadState {
         bridge: true,
@@ -90,10 +93,9 @@ fn force(c: &mut Criterion) {
 }
 
 /// The slider at the paper's start over the baseline disk, its regimes set.
-fn started(p: &Params, disk: &Disk) -> (Tripad<'static>, State) {
-    let disk: &'static Disk = Box::leak(Box::new(disk.clone()));
-    let mut sys = Tripad::new(p, disk).unwrap();
-    let y0 = initial_state(p, &sys, disk).unwrap();
+fn started(p: &Params, disk: &Arc<Disk>) -> (Tripad, State) {
+    let mut sys = Tripad::new(p, Arc::clone(disk)).unwrap();
+    let y0 = initial_state(p, &sys).unwrap();
     sys.start(0.0, &y0);
     (sys, y0)
 }
@@ -125,7 +127,7 @@ fn rhs_and_gill(c: &mut Criterion) {
 /// A stepper that walks along a trajectory of the baseline, switching regimes at
 /// events as the run does, and starts over past 0.8 ms or on an error.
 struct Walk {
-    sys: Tripad<'static>,
+    sys: Tripad,
     y0: State,
     options: StepperOptions<6>,
     stepper: Stepper<6>,
@@ -133,7 +135,7 @@ struct Walk {
 }
 
 impl Walk {
-    fn new(p: &Params, disk: &Disk, options: StepperOptions<6>, h: f64) -> Walk {
+    fn new(p: &Params, disk: &Arc<Disk>, options: StepperOptions<6>, h: f64) -> Walk {
         let (mut sys, y0) = started(p, disk);
         let stepper = Stepper::new(&mut sys, 0.0, y0, options).unwrap();
         Walk {

@@ -1,13 +1,20 @@
 //! The disk under the slider: the surface of the run's parameters, and its size
 //! (model.md §4, §9).
 
+use std::fmt;
+use std::sync::Arc;
+
 use hdi_surface::{HeightField, MovingAverage, Sample, Sinusoid, Surface};
 
 use crate::error::SliderError;
 use crate::params::{Params, SurfaceKind};
 
-/// The disk surface a run samples: a height grid or an analytic field.
-#[derive(Debug, Clone)]
+/// The disk surface a run samples: a height grid, an analytic field, or any height
+/// field of the caller's.
+///
+/// A run shares its disk (`Arc<Disk>` in [`Simulation`](crate::Simulation) and
+/// [`Tripad`](crate::Tripad)), so one disk serves many runs and threads without a copy.
+#[derive(Clone)]
 #[non_exhaustive]
 pub enum Disk {
     /// A periodic height grid (random, user-supplied or read from a file).
@@ -16,15 +23,69 @@ pub enum Disk {
     Sinusoid(Sinusoid),
     /// A flat disk, s = 0.
     Flat,
+    /// A height field of the caller's: a measured disk with its own interpolation, a
+    /// textured or patterned disk, a disk with a defect. It must be C¹ (model.md §4: a
+    /// jump in the slope is a jump in the contact damping that no event marks); if it is
+    /// piecewise, its [`HeightField::breakpoint_spacing`] says where its pieces meet, and
+    /// the adaptive policy lands its steps there (`solver.land_on_cells`). The run's
+    /// `surface` parameters are then only kept as the record.
+    Custom(Arc<dyn HeightField + Send + Sync>),
+}
+
+impl Disk {
+    /// A disk of the caller's height field ([`Disk::Custom`]; `HeightField` asks for
+    /// `Send + Sync`, so the disk can be shared between threads).
+    #[must_use]
+    pub fn custom(field: impl HeightField + 'static) -> Disk {
+        Disk::Custom(Arc::new(field))
+    }
+}
+
+impl fmt::Debug for Disk {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Disk::Grid(s) => f.debug_tuple("Grid").field(s).finish(),
+            Disk::Sinusoid(s) => f.debug_tuple("Sinusoid").field(s).finish(),
+            Disk::Flat => f.write_str("Flat"),
+            Disk::Custom(c) => f
+                .debug_struct("Custom")
+                .field("breakpoint_spacing", &c.breakpoint_spacing())
+                .finish_non_exhaustive(),
+        }
+    }
+}
+
+impl Disk {
+    /// The analytic and the caller's fields, out of line: with their arms in
+    /// `Disk::sample`'s own body (the caller's a dynamic call), LLVM compiles the grid's
+    /// path 26 instructions a sample longer (callgrind; a grid sample is some 380), and
+    /// the grid is the hot path of every random-disk run. Their own sampling (a sin_cos,
+    /// or the caller's code) dwarfs the one call more.
+    #[inline(never)]
+    fn sample_analytic(&self, x: f64, y: f64) -> Sample {
+        match self {
+            Disk::Grid(s) => s.sample(x, y),
+            Disk::Sinusoid(s) => s.sample(x, y),
+            Disk::Flat => Sample::default(),
+            Disk::Custom(c) => c.sample(x, y),
+        }
+    }
 }
 
 impl HeightField for Disk {
     #[inline]
     fn sample(&self, x: f64, y: f64) -> Sample {
+        if let Disk::Grid(s) = self {
+            s.sample(x, y)
+        } else {
+            self.sample_analytic(x, y)
+        }
+    }
+
+    fn height(&self, x: f64, y: f64) -> f64 {
         match self {
-            Disk::Grid(s) => s.sample(x, y),
-            Disk::Sinusoid(s) => s.sample(x, y),
-            Disk::Flat => Sample::default(),
+            Disk::Custom(c) => c.height(x, y),
+            _ => self.sample(x, y).height,
         }
     }
 
@@ -32,6 +93,7 @@ impl HeightField for Disk {
         match self {
             Disk::Grid(s) => s.breakpoint_spacing(),
             Disk::Sinusoid(_) | Disk::Flat => None,
+            Disk::Custom(c) => c.breakpoint_spacing(),
         }
     }
 }

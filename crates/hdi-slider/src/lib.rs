@@ -29,6 +29,10 @@
 //! - [`Params`] and its groups, [`Params::paper_baseline`], [`Params::validate`].
 //! - [`Simulation`] (validated parameters and their disk), [`simulate`], [`Run`],
 //!   [`Summary`], [`Trajectory`], and the [`Observer`] hook.
+//! - Any disk: [`Disk`] is a grid, an analytic field, or any
+//!   [`HeightField`](hdi_surface::HeightField) of the caller's ([`Disk::Custom`]), run
+//!   by [`Simulation::with_disk`]; a simulation shares its disk (an `Arc`), and it and
+//!   its [`Run`] are `Send + Sync`.
 //! - The statics: [`pad_contacts`], [`rigid_contact_forces`], [`equilibrium`]; the
 //!   linearised modes: [`Linearised`].
 //! - The equations of motion as an [`hdi_ode::System`]: [`Tripad`].

@@ -1,5 +1,7 @@
 //! The equations of motion of the tripad (model.md §1–3) as an [`hdi_ode::System`].
 
+use std::sync::Arc;
+
 use nalgebra::SVector;
 
 use hdi_forces::{ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime};
@@ -63,8 +65,9 @@ fn key(t: f64, y: &State) -> Key {
 /// cache is a plain field, written through the `&mut self` of [`hdi_ode::System`], so a
 /// `Tripad` is `Send` and `Sync`.
 #[derive(Debug, Clone)]
-pub struct Tripad<'d> {
-    disk: &'d Disk,
+pub struct Tripad {
+    /// The disk, shared with the simulation (and any other run over it).
+    disk: Arc<Disk>,
     pads: [(f64, f64); 3],
     depth: f64,
     mass: f64,
@@ -85,13 +88,15 @@ pub struct Tripad<'d> {
     last_pads: [PadKinematics; 3],
 }
 
-impl<'d> Tripad<'d> {
-    /// The model of the run's parameters over `disk`, every pad flying and without a
-    /// bridge until [`Tripad::settle_regimes`] is called at the start.
+impl Tripad {
+    /// The model of the run's parameters over `disk` (a [`Disk`] or an `Arc<Disk>`
+    /// shared with other runs), every pad flying and without a bridge until
+    /// [`Tripad::settle_regimes`] is called at the start.
     ///
     /// # Errors
     /// [`SliderError`] for parameters that the statics or the force laws refuse.
-    pub fn new(params: &Params, disk: &'d Disk) -> Result<Self, SliderError> {
+    pub fn new(params: &Params, disk: impl Into<Arc<Disk>>) -> Result<Self, SliderError> {
+        let disk = disk.into();
         params.validate()?;
         let contacts = pad_contacts(params)?;
         let l = &params.lubricant;
@@ -153,6 +158,12 @@ impl<'d> Tripad<'d> {
         let (t, y) = (0.0, State::zeros());
         sys.last_pads = [sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)];
         Ok(sys)
+    }
+
+    /// The disk under the slider.
+    #[must_use]
+    pub fn disk(&self) -> &Disk {
+        &self.disk
     }
 
     /// The regime of each pad.
@@ -263,7 +274,7 @@ impl<'d> Tripad<'d> {
     }
 }
 
-impl System<6> for Tripad<'_> {
+impl System<6> for Tripad {
     #[inline]
     fn rhs(&mut self, t: f64, y: &State) -> State {
         let [(ks, cs), (kt, ct), (kp, cp)] = self.susp;
@@ -322,8 +333,7 @@ mod tests {
         p.suspension.roll_damping = 0.0;
         p.suspension.load = 1e-30; // load enters Q_z alone; keep its statics valid
         p.disk.seek_speed = 3.0; // κ ≠ 0 so that F_y is not zero
-        let disk = Disk::Flat;
-        let mut sys = Tripad::new(&p, &disk).unwrap();
+        let mut sys = Tripad::new(&p, Disk::Flat).unwrap();
         // All pads indented to different depths, in contact.
         let y = State::new(-3e-9, 2e-6, -1.5e-6, 0.0, 0.0, 0.0);
         sys.start(0.0, &y);

@@ -6,6 +6,8 @@ use hdi_ode::{
     AdaptiveOptions, ChatterGuard, CubicHermite, GillForm, OdeError, StepControl, StepOutcome,
     Stepper, StepperOptions,
 };
+use std::sync::Arc;
+
 use hdi_surface::HeightField;
 
 use crate::disk::{Disk, build_disk, grid_size};
@@ -46,12 +48,13 @@ pub struct Run {
     pub regime_changes: Vec<RegimeChange>,
 }
 
-/// A configured simulation: validated parameters and the disk built from them. Reuse it
-/// to run several times over the same disk.
+/// A configured simulation: validated parameters and the disk built from them (or given).
+/// Reuse it to run several times over the same disk; it is `Send + Sync`, and its runs
+/// share the disk (an `Arc`), so threads can run it at once.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     params: Params,
-    disk: Disk,
+    disk: Arc<Disk>,
 }
 
 impl Simulation {
@@ -61,18 +64,23 @@ impl Simulation {
     /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
     pub fn new(params: Params) -> Result<Self, SliderError> {
         params.validate()?;
-        let disk = build_disk(&params)?;
+        let disk = Arc::new(build_disk(&params)?);
         Ok(Simulation { params, disk })
     }
 
-    /// A simulation over a disk of the caller's (the surface parameters are then only
-    /// kept as the record).
+    /// A simulation over a disk of the caller's: any [`Disk`], such as
+    /// [`Disk::Custom`] over a height field of the caller's, or an `Arc<Disk>` shared
+    /// with other simulations (the surface parameters are then only kept as the
+    /// record).
     ///
     /// # Errors
     /// [`SliderError`] naming a bad parameter.
-    pub fn with_disk(params: Params, disk: Disk) -> Result<Self, SliderError> {
+    pub fn with_disk(params: Params, disk: impl Into<Arc<Disk>>) -> Result<Self, SliderError> {
         params.validate()?;
-        Ok(Simulation { params, disk })
+        Ok(Simulation {
+            params,
+            disk: disk.into(),
+        })
     }
 
     /// The parameters.
@@ -84,6 +92,12 @@ impl Simulation {
     /// The disk.
     #[must_use]
     pub fn disk(&self) -> &Disk {
+        &self.disk
+    }
+
+    /// The disk, shared: clone it to build another simulation over the same disk.
+    #[must_use]
+    pub fn shared_disk(&self) -> &Arc<Disk> {
         &self.disk
     }
 
@@ -100,7 +114,7 @@ impl Simulation {
     /// # Errors
     /// As [`Simulation::run`].
     pub fn run_with<O: Observer + ?Sized>(&self, observer: &mut O) -> Result<Run, SliderError> {
-        Runner::new(&self.params, &self.disk)?.run(None, observer)
+        Runner::new(&self.params, Arc::clone(&self.disk))?.run(None, observer)
     }
 
     /// Runs the simulation from the state `y0` at t = 0 instead of the start of
@@ -119,7 +133,7 @@ impl Simulation {
                 regimes: "initial state".to_owned(),
             });
         }
-        Runner::new(&self.params, &self.disk)?.run(Some(y0), observer)
+        Runner::new(&self.params, Arc::clone(&self.disk))?.run(Some(y0), observer)
     }
 }
 
@@ -135,7 +149,8 @@ pub fn simulate(params: &Params) -> Result<Run, SliderError> {
 ///
 /// # Errors
 /// [`SliderError`] from the statics (plane start).
-pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<State, SliderError> {
+pub fn initial_state(params: &Params, sys: &Tripad) -> Result<State, SliderError> {
+    let disk = sys.disk();
     let pads = sys.pads();
     let s: Vec<f64> = pads.iter().map(|&(x, y)| disk.height(x, y)).collect();
     match params.solver.start {
@@ -164,8 +179,7 @@ pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<S
 /// The state of one run in progress.
 struct Runner<'a> {
     params: &'a Params,
-    disk: &'a Disk,
-    sys: Tripad<'a>,
+    sys: Tripad,
 }
 
 /// Accumulators of the statistics window.
@@ -210,9 +224,9 @@ impl Window {
 }
 
 impl<'a> Runner<'a> {
-    fn new(params: &'a Params, disk: &'a Disk) -> Result<Self, SliderError> {
+    fn new(params: &'a Params, disk: Arc<Disk>) -> Result<Self, SliderError> {
         let sys = Tripad::new(params, disk)?;
-        Ok(Runner { params, disk, sys })
+        Ok(Runner { params, sys })
     }
 
     fn options(&self) -> StepperOptions<6> {
@@ -260,7 +274,7 @@ impl<'a> Runner<'a> {
     /// Time \[s\] of the next cell edge that any pad crosses after `t`, if the disk is a
     /// grid: there the interpolant's second derivative jumps.
     fn next_cell_edge(&self, t: f64) -> f64 {
-        let Some((dx, dy)) = self.disk.breakpoint_spacing() else {
+        let Some((dx, dy)) = self.sys.disk().breakpoint_spacing() else {
             return f64::INFINITY;
         };
         let (v, u) = self.sys.speeds();
@@ -403,7 +417,7 @@ impl<'a> Runner<'a> {
         let (t_end, settle, dt_out) = (v.duration, v.settle_time, v.output_interval);
         let y0 = match y0 {
             Some(y) => y,
-            None => initial_state(self.params, &self.sys, self.disk)?,
+            None => initial_state(self.params, &self.sys)?,
         };
         self.sys.start(0.0, &y0);
         let options = self.options();
@@ -545,8 +559,9 @@ impl<'a> Runner<'a> {
                 refinements: st.refinements,
             },
             seed: self.params.surface.seed,
-            grid: match self.disk {
+            grid: match self.sys.disk() {
                 Disk::Grid(s) => Some((s.nx(), s.ny())),
+                Disk::Custom(_) => None,
                 _ if self.params.surface.kind == SurfaceKind::Random => {
                     Some(grid_size(self.params))
                 }
