@@ -66,10 +66,13 @@ mod error;
 mod modal;
 mod model;
 mod params;
+mod policy;
 mod report;
 mod run;
+mod sampler;
 mod statics;
 mod summary;
+mod window;
 
 pub use disk::{Disk, MAX_GRID_NODES, build_disk, disk_grid, grid_size, smooth_size};
 pub use disk_stats::{

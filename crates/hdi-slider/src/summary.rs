@@ -3,8 +3,10 @@
 use std::fmt;
 
 use hdi_forces::{Regime, Transition};
+use hdi_ode::Stats;
 
-use crate::params::Params;
+use crate::disk::{Disk, grid_size};
+use crate::params::{Params, SurfaceKind};
 
 /// A pad of the tripod, named by its number 1 to 3, as the paper numbers them: pad 1 is
 /// the trailing pad (the head), pads 2 and 3 the leading pads.
@@ -213,6 +215,51 @@ pub struct Summary {
     pub params: Params,
 }
 
+impl Work {
+    /// The stepper's counts, as a run reports them.
+    pub(crate) fn of(st: &Stats) -> Work {
+        Work {
+            steps: st.steps,
+            rejected: st.rejected,
+            rhs_calls: st.rhs_calls,
+            event_calls: st.event_calls,
+            events: st.events,
+            refinements: st.refinements,
+        }
+    }
+}
+
+impl Summary {
+    /// The summary of a run of `params` over `disk`: the window's pads (pad 1's maxima
+    /// are z1max and the maximum contact pressure), the window \[start, end\] \[s\], and
+    /// the stepper's work.
+    pub(crate) fn build(
+        pads: [PadSummary; 3],
+        (window_start, window_end): (f64, f64),
+        work: &Stats,
+        params: &Params,
+        disk: &Disk,
+    ) -> Summary {
+        Summary {
+            z1max: pads[0].max_gap,
+            z1max_time: pads[0].max_gap_time,
+            max_contact_pressure: pads[0].max_contact_pressure,
+            window_start,
+            window_end,
+            pads,
+            work: Work::of(work),
+            seed: params.surface.seed,
+            grid: match disk {
+                Disk::Grid(s) => Some((s.nx(), s.ny())),
+                Disk::Custom(_) => None,
+                _ if params.surface.kind == SurfaceKind::Random => Some(grid_size(params)),
+                _ => None,
+            },
+            params: params.clone(),
+        }
+    }
+}
+
 /// One change of one pad's regime, at an event of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RegimeChange {
@@ -269,5 +316,64 @@ impl Trajectory {
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.t.is_empty()
+    }
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::float_cmp,
+    reason = "the summary passes the window's numbers through"
+)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_summary_is_pad_one_s_window_and_the_stepper_s_work() {
+        let pad = |g: f64| PadSummary {
+            max_gap: g,
+            max_gap_time: 2.0 * g,
+            max_contact_pressure: 3.0 * g,
+            ..PadSummary::default()
+        };
+        let pads = [pad(1.0), pad(4.0), pad(5.0)];
+        let stats = Stats {
+            steps: 7,
+            rejected: 1,
+            rhs_calls: 40,
+            event_calls: 9,
+            events: 2,
+            passed: 0,
+            refinements: 11,
+            scan_steps: 0,
+        };
+        let p = Params::paper_baseline();
+        let s = Summary::build(pads, (0.3, 0.8), &stats, &p, &Disk::Flat);
+        assert_eq!(
+            (s.z1max, s.z1max_time, s.max_contact_pressure),
+            (1.0, 2.0, 3.0)
+        );
+        assert_eq!((s.window_start, s.window_end), (0.3, 0.8));
+        assert_eq!(s.pads, pads);
+        let w = s.work;
+        assert_eq!(
+            (
+                w.steps,
+                w.rejected,
+                w.rhs_calls,
+                w.event_calls,
+                w.events,
+                w.refinements
+            ),
+            (7, 1, 40, 9, 2, 11)
+        );
+        assert_eq!(s.seed, p.surface.seed);
+        // a flat disk under random-surface parameters still reports the grid the
+        // parameters would build (the record); a caller's field, none
+        assert_eq!(s.grid, Some(grid_size(&p)));
+        let custom = Disk::custom(hdi_surface::Flat);
+        assert_eq!(
+            Summary::build(pads, (0.3, 0.8), &stats, &p, &custom).grid,
+            None
+        );
     }
 }
