@@ -237,3 +237,7 @@ pub use options::{
 pub use stats::Stats;
 pub use stepper::{StepOutcome, Stepper};
 pub use system::System;
+
+/// The fixed-size vector of states and derivatives, `nalgebra::SVector<f64, N>`,
+/// re-exported so that a program needs no `nalgebra` of its own at the same version.
+pub use nalgebra::SVector;

@@ -26,7 +26,7 @@ impl System<2> for Ball {
 }
 
 /// Drops the ball from H with restitution e (each landing reverses and scales the
-/// velocity, and the ε-deep landing's position, so the ball restarts above the floor),
+/// velocity, and the landing's ε-deep position, so the ball restarts above the floor),
 /// in time units of `unit` seconds (gravity g/unit², step h·unit); returns the error
 /// that ends the run, or the time after `max_steps` steps.
 fn zeno(unit: f64, chatter: ChatterGuard, max_steps: usize) -> Result<f64, OdeError> {
@@ -42,8 +42,11 @@ fn zeno(unit: f64, chatter: ChatterGuard, max_steps: usize) -> Result<f64, OdeEr
     let mut s = Stepper::new(&mut sys, 0.0, y0, opts).unwrap();
     for _ in 0..max_steps {
         if let StepOutcome::Event { .. } = s.step(&mut sys, h * unit)? {
+            // Kept above the floor even from a landing exactly on it (g = 0 is the
+            // ≤ 0 side), so that the next impact is a falling crossing from > 0.
             let y = *s.y();
-            s.set_state(&mut sys, SVector::<f64, 2>::new(-e * y[0], -e * y[1]))?;
+            let x = (-e * y[0]).max(f64::MIN_POSITIVE);
+            s.set_state(&mut sys, SVector::<f64, 2>::new(x, -e * y[1]))?;
         }
     }
     Ok(s.t())
