@@ -1,6 +1,6 @@
 //! The equations of motion of the tripad (model.md §1–3) as an [`hdi_ode::System`].
 
-use std::cell::Cell;
+use std::sync::Arc;
 
 use nalgebra::SVector;
 
@@ -58,15 +58,16 @@ fn key(t: f64, y: &State) -> Key {
 /// stays smooth over the step.
 ///
 /// The right-hand side and the event functions sample the disk under the three pads
-/// through [`Tripad::kinematics`], which keeps the last point it evaluated (in a
-/// [`Cell`]): the stepper evaluates the events at a step's end and the next step's
-/// first stage at the same (t, y), and the pair then costs one set of three samples,
-/// not two. The kinematics do not depend on the regimes or bridges, so a regime switch
-/// leaves the cache valid. A `Tripad` is therefore `Send` but not `Sync`: one run, one
-/// thread.
+/// through [`Tripad::kinematics`], which keeps the last point it evaluated: the stepper
+/// evaluates the events at a step's end and the next step's first stage at the same
+/// (t, y), and the pair then costs one set of three samples, not two. The kinematics do
+/// not depend on the regimes or bridges, so a regime switch leaves the cache valid. The
+/// cache is a plain field, written through the `&mut self` of [`hdi_ode::System`], so a
+/// `Tripad` is `Send` and `Sync`.
 #[derive(Debug, Clone)]
-pub struct Tripad<'d> {
-    disk: &'d Disk,
+pub struct Tripad {
+    /// The disk, shared with the simulation (and any other run over it).
+    disk: Arc<Disk>,
     pads: [(f64, f64); 3],
     depth: f64,
     mass: f64,
@@ -82,18 +83,20 @@ pub struct Tripad<'d> {
     /// Bridge state and regime of each pad; the regime is fixed between events.
     pub states: [PadState; 3],
     /// Key (the bits of t and y) of the last point [`Tripad::kinematics`] evaluated...
-    last_key: Cell<Key>,
+    last_key: Key,
     /// ... and the three pads' kinematics there (always the pair of a real evaluation).
-    last_pads: Cell<[PadKinematics; 3]>,
+    last_pads: [PadKinematics; 3],
 }
 
-impl<'d> Tripad<'d> {
-    /// The model of the run's parameters over `disk`, every pad flying and without a
-    /// bridge until [`Tripad::settle_regimes`] is called at the start.
+impl Tripad {
+    /// The model of the run's parameters over `disk` (a [`Disk`] or an `Arc<Disk>`
+    /// shared with other runs), every pad flying and without a bridge until
+    /// [`Tripad::settle_regimes`] is called at the start.
     ///
     /// # Errors
     /// [`SliderError`] for parameters that the statics or the force laws refuse.
-    pub fn new(params: &Params, disk: &'d Disk) -> Result<Self, SliderError> {
+    pub fn new(params: &Params, disk: impl Into<Arc<Disk>>) -> Result<Self, SliderError> {
+        let disk = disk.into();
         params.validate()?;
         let contacts = pad_contacts(params)?;
         let l = &params.lubricant;
@@ -121,7 +124,7 @@ impl<'d> Tripad<'d> {
         let laws = [law(&contacts[0])?, law(&contacts[1])?, law(&contacts[2])?];
         let s = &params.slider;
         let u = &params.suspension;
-        let sys = Tripad {
+        let mut sys = Tripad {
             disk,
             pads: [
                 (s.pads[0].x, s.pads[0].y),
@@ -148,14 +151,19 @@ impl<'d> Tripad<'d> {
                 left_film_at: 0.0,
                 regime: Regime::Flying,
             }; 3],
-            last_key: Cell::new(key(0.0, &State::zeros())),
-            last_pads: Cell::new([PadKinematics::default(); 3]),
+            last_key: key(0.0, &State::zeros()),
+            last_pads: [PadKinematics::default(); 3],
         };
         // Fill the cache with a real evaluation, so that key and values always agree.
         let (t, y) = (0.0, State::zeros());
-        sys.last_pads
-            .set([sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)]);
+        sys.last_pads = [sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)];
         Ok(sys)
+    }
+
+    /// The disk under the slider.
+    #[must_use]
+    pub fn disk(&self) -> &Disk {
+        &self.disk
     }
 
     /// The regime of each pad.
@@ -221,17 +229,17 @@ impl<'d> Tripad<'d> {
     /// stage), it returns the stored values, bit for bit what it would compute.
     #[inline]
     #[must_use]
-    pub fn kinematics(&self, t: f64, y: &State) -> [PadKinematics; 3] {
+    pub fn kinematics(&mut self, t: f64, y: &State) -> [PadKinematics; 3] {
         let k = key(t, y);
-        let last = self.last_key.get();
+        let last = &self.last_key;
         // Element by element (an array `==` of 56 bytes becomes a memcmp call); t first,
         // as it differs at most stages.
         if (0..7).all(|r| last[r] == k[r]) {
-            return self.last_pads.get();
+            return self.last_pads;
         }
         let pads = [self.pad(0, t, y), self.pad(1, t, y), self.pad(2, t, y)];
-        self.last_key.set(k);
-        self.last_pads.set(pads);
+        self.last_key = k;
+        self.last_pads = pads;
         pads
     }
 
@@ -266,9 +274,9 @@ impl<'d> Tripad<'d> {
     }
 }
 
-impl System<6> for Tripad<'_> {
+impl System<6> for Tripad {
     #[inline]
-    fn rhs(&self, t: f64, y: &State) -> State {
+    fn rhs(&mut self, t: f64, y: &State) -> State {
         let [(ks, cs), (kt, ct), (kp, cp)] = self.susp;
         let mut fz = -self.load - cs * y[3] - ks * y[0];
         let mut mt = -ct * y[4] - kt * y[1];
@@ -297,7 +305,7 @@ impl System<6> for Tripad<'_> {
     }
 
     #[inline]
-    fn events(&self, t: f64, y: &State, g: &mut [f64]) {
+    fn events(&mut self, t: f64, y: &State, g: &mut [f64]) {
         let k = self.kinematics(t, y);
         for i in 0..3 {
             let s = self.laws[i].switching(k[i].gap, &self.states[i]);
@@ -325,8 +333,7 @@ mod tests {
         p.suspension.roll_damping = 0.0;
         p.suspension.load = 1e-30; // load enters Q_z alone; keep its statics valid
         p.disk.seek_speed = 3.0; // κ ≠ 0 so that F_y is not zero
-        let disk = Disk::Flat;
-        let mut sys = Tripad::new(&p, &disk).unwrap();
+        let mut sys = Tripad::new(&p, Disk::Flat).unwrap();
         // All pads indented to different depths, in contact.
         let y = State::new(-3e-9, 2e-6, -1.5e-6, 0.0, 0.0, 0.0);
         sys.start(0.0, &y);
@@ -336,8 +343,9 @@ mod tests {
             .map(|i| sys.pad_force(i, &sys.pad(i, 0.0, &y), 0.0))
             .collect();
         // Position of pad i's bottom for (z, θ, φ), linear kinematics: p = (x + e θ, y + e φ, z + xθ + yφ) − (0,0,e).
+        let pads = sys.pads;
         let pos = |i: usize, q: [f64; 3]| {
-            let (x, yy) = sys.pads[i];
+            let (x, yy) = pads[i];
             [x + e * q[1], yy + e * q[2], q[0] + x * q[1] + yy * q[2]]
         };
         let q0 = [y[0], y[1], y[2]];

@@ -1,21 +1,24 @@
-//! One simulation run: initial state, the stepping loop with its regime switches, the
-//! statistics of model.md §9 and the sampled trajectory.
+//! One simulation run: the simulation and its initial state, and the run loop, which
+//! calls the step policy (`policy.rs`), the stepper, the statistics window
+//! (`window.rs`), the output sampler (`sampler.rs`) and the observer, switches the
+//! pads' regimes at events, and builds the summary (`summary.rs`).
+
+use std::sync::Arc;
 
 use hdi_forces::Regime;
-use hdi_ode::{
-    AdaptiveOptions, GillForm, OdeError, StepControl, StepOutcome, Stepper, StepperOptions,
-};
+use hdi_ode::{OdeError, StepOutcome, Stepper};
 use hdi_surface::HeightField;
-
-use crate::disk::{Disk, build_disk, grid_size};
-use crate::error::SliderError;
-use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, PadKinematics, State, Tripad};
-use crate::params::{ContactModel, Params, Policy, Start, SurfaceKind};
-use crate::statics::{equilibrium, solve3};
-use crate::summary::{
-    EventCounts, PadId, PadSummary, RegimeChange, Summary, Trajectory, Work, regime_index,
-};
 use nalgebra::{Matrix3, Vector3};
+
+use crate::disk::{Disk, build_disk};
+use crate::error::SliderError;
+use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, State, Tripad};
+use crate::params::{Params, Start};
+use crate::policy::{StepPolicy, stepper_options};
+use crate::sampler::Sampler;
+use crate::statics::{equilibrium, solve3};
+use crate::summary::{PadId, RegimeChange, Summary, Trajectory};
+use crate::window::Window;
 
 /// Sees every accepted step and every regime change of a run, without the run storing
 /// them. Every method has an empty default.
@@ -45,12 +48,13 @@ pub struct Run {
     pub regime_changes: Vec<RegimeChange>,
 }
 
-/// A configured simulation: validated parameters and the disk built from them. Reuse it
-/// to run several times over the same disk.
+/// A configured simulation: validated parameters and the disk built from them (or given).
+/// Reuse it to run several times over the same disk; it is `Send + Sync`, and its runs
+/// share the disk (an `Arc`), so threads can run it at once.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     params: Params,
-    disk: Disk,
+    disk: Arc<Disk>,
 }
 
 impl Simulation {
@@ -60,18 +64,23 @@ impl Simulation {
     /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
     pub fn new(params: Params) -> Result<Self, SliderError> {
         params.validate()?;
-        let disk = build_disk(&params)?;
+        let disk = Arc::new(build_disk(&params)?);
         Ok(Simulation { params, disk })
     }
 
-    /// A simulation over a disk of the caller's (the surface parameters are then only
-    /// kept as the record).
+    /// A simulation over a disk of the caller's: any [`Disk`], such as
+    /// [`Disk::Custom`] over a height field of the caller's, or an `Arc<Disk>` shared
+    /// with other simulations (the surface parameters are then only kept as the
+    /// record).
     ///
     /// # Errors
     /// [`SliderError`] naming a bad parameter.
-    pub fn with_disk(params: Params, disk: Disk) -> Result<Self, SliderError> {
+    pub fn with_disk(params: Params, disk: impl Into<Arc<Disk>>) -> Result<Self, SliderError> {
         params.validate()?;
-        Ok(Simulation { params, disk })
+        Ok(Simulation {
+            params,
+            disk: disk.into(),
+        })
     }
 
     /// The parameters.
@@ -83,6 +92,12 @@ impl Simulation {
     /// The disk.
     #[must_use]
     pub fn disk(&self) -> &Disk {
+        &self.disk
+    }
+
+    /// The disk, shared: clone it to build another simulation over the same disk.
+    #[must_use]
+    pub fn shared_disk(&self) -> &Arc<Disk> {
         &self.disk
     }
 
@@ -99,7 +114,7 @@ impl Simulation {
     /// # Errors
     /// As [`Simulation::run`].
     pub fn run_with<O: Observer + ?Sized>(&self, observer: &mut O) -> Result<Run, SliderError> {
-        Runner::new(&self.params, &self.disk)?.run(None, observer)
+        Runner::new(&self.params, Arc::clone(&self.disk))?.run(None, observer)
     }
 
     /// Runs the simulation from the state `y0` at t = 0 instead of the start of
@@ -118,7 +133,7 @@ impl Simulation {
                 regimes: "initial state".to_owned(),
             });
         }
-        Runner::new(&self.params, &self.disk)?.run(Some(y0), observer)
+        Runner::new(&self.params, Arc::clone(&self.disk))?.run(Some(y0), observer)
     }
 }
 
@@ -134,7 +149,8 @@ pub fn simulate(params: &Params) -> Result<Run, SliderError> {
 ///
 /// # Errors
 /// [`SliderError`] from the statics (plane start).
-pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<State, SliderError> {
+pub fn initial_state(params: &Params, sys: &Tripad) -> Result<State, SliderError> {
+    let disk = sys.disk();
     let pads = sys.pads();
     let s: Vec<f64> = pads.iter().map(|&(x, y)| disk.height(x, y)).collect();
     match params.solver.start {
@@ -160,196 +176,16 @@ pub fn initial_state(params: &Params, sys: &Tripad<'_>, disk: &Disk) -> Result<S
     }
 }
 
-/// The cubic Hermite interpolant on \[0, 1\] of values p0, p1 and scaled slopes m0 = h ṗ0,
-/// m1 = h ṗ1.
-#[inline]
-fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
-    let s2 = s * s;
-    let s3 = s2 * s;
-    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
-        + (s3 - 2.0 * s2 + s) * m0
-        + (-2.0 * s3 + 3.0 * s2) * p1
-        + (s3 - s2) * m1
-}
-
-/// Monomial coefficients (a0, a1, a2, a3) of the cubic Hermite interpolant on \[0, 1\]
-/// of values p0, p1 and scaled slopes m0, m1: p(s) = a0 + a1 s + a2 s² + a3 s³.
-#[inline]
-fn hermite_coefficients(p0: f64, m0: f64, p1: f64, m1: f64) -> [f64; 4] {
-    [
-        p0,
-        m0,
-        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
-        2.0 * p0 + m0 - 2.0 * p1 + m1,
-    ]
-}
-
-/// Roots in (0, 1) of a s² + b s + c, by the numerically stable formula.
-fn unit_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
-    let inside = |s: f64| (s.is_finite() && s > 0.0 && s < 1.0).then_some(s);
-    let scale = a.abs().max(b.abs()).max(c.abs());
-    if scale == 0.0 {
-        return [None, None];
-    }
-    if a.abs() <= 1e-12 * scale {
-        return if b == 0.0 {
-            [None, None]
-        } else {
-            [inside(-c / b), None]
-        };
-    }
-    let disc = b * b - 4.0 * a * c;
-    if disc < 0.0 {
-        return [None, None];
-    }
-    let q = -0.5 * (b + b.signum() * disc.sqrt());
-    let r2 = if q == 0.0 { None } else { inside(c / q) };
-    [inside(q / a), r2]
-}
-
-/// Interior stationary points s ∈ (0, 1) of the cubic Hermite interpolant.
-fn hermite_stationary(p0: f64, m0: f64, p1: f64, m1: f64) -> [Option<f64>; 2] {
-    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
-    unit_roots(3.0 * a3, 2.0 * a2, a1)
-}
-
-/// Interior stationary points s ∈ (0, 1) of the linear contact force
-/// F(s) = −k g(s) − (c/h) g'(s) along the cubic Hermite g of a step of length h.
-fn contact_force_stationary(
-    p0: f64,
-    m0: f64,
-    p1: f64,
-    m1: f64,
-    k: f64,
-    c_over_h: f64,
-) -> [Option<f64>; 2] {
-    let [_, a1, a2, a3] = hermite_coefficients(p0, m0, p1, m1);
-    // F'(s) = −k (a1 + 2 a2 s + 3 a3 s²) − (c/h)(2 a2 + 6 a3 s).
-    unit_roots(
-        -3.0 * k * a3,
-        -2.0 * k * a2 - 6.0 * c_over_h * a3,
-        -k * a1 - 2.0 * c_over_h * a2,
-    )
-}
-
-/// The state of one run in progress.
+/// One run in progress: its parameters and its model.
 struct Runner<'a> {
     params: &'a Params,
-    disk: &'a Disk,
-    sys: Tripad<'a>,
-}
-
-/// Accumulators of the statistics window.
-struct Window {
-    start: f64,
-    end: f64,
-    pads: [PadSummary; 3],
-    time: [[f64; 4]; 3],
-}
-
-impl Window {
-    fn new(start: f64, end: f64) -> Self {
-        let pad = PadSummary {
-            max_gap: f64::NEG_INFINITY,
-            min_gap: f64::INFINITY,
-            max_gap_time: start,
-            max_contact_pressure: 0.0,
-            regime_fractions: [0.0; 4],
-            events: EventCounts::default(),
-        };
-        Window {
-            start,
-            end,
-            pads: [pad; 3],
-            time: [[0.0; 4]; 3],
-        }
-    }
-
-    fn gap(&mut self, pad: usize, g: f64, t: f64) {
-        let p = &mut self.pads[pad];
-        if g > p.max_gap {
-            p.max_gap = g;
-            p.max_gap_time = t;
-        }
-        p.min_gap = p.min_gap.min(g);
-    }
-
-    fn pressure(&mut self, pad: usize, p: f64) {
-        let best = &mut self.pads[pad].max_contact_pressure;
-        *best = best.max(p);
-    }
+    sys: Tripad,
 }
 
 impl<'a> Runner<'a> {
-    fn new(params: &'a Params, disk: &'a Disk) -> Result<Self, SliderError> {
+    fn new(params: &'a Params, disk: Arc<Disk>) -> Result<Self, SliderError> {
         let sys = Tripad::new(params, disk)?;
-        Ok(Runner { params, disk, sys })
-    }
-
-    fn options(&self) -> StepperOptions<6> {
-        let v = &self.params.solver;
-        let control = match v.policy {
-            Policy::Paper => StepControl::Fixed,
-            Policy::Adaptive => {
-                let hl = 0.5 * self.params.slider.length;
-                let hw = 0.5 * self.params.slider.width;
-                let (p, r) = (v.atol_position, v.atol_velocity);
-                StepControl::Adaptive(AdaptiveOptions {
-                    rtol: v.rtol,
-                    atol: State::new(p, p / hl, p / hw, r, r / hl, r / hw),
-                    h_init: v.step_contact,
-                    ..AdaptiveOptions::default()
-                })
-            }
-        };
-        StepperOptions {
-            locator: v.locator,
-            event_time_tol: v.event_tolerance,
-            chatter_max_events: v.chatter_max_events,
-            chatter_window: v.chatter_window,
-            control,
-            form: GillForm::Butcher,
-            ..StepperOptions::default()
-        }
-    }
-
-    /// The paper's step for the current regimes: the finest regime present sets it.
-    fn paper_step(&self) -> f64 {
-        let v = &self.params.solver;
-        if self.sys.regimes().contains(&Regime::Jumping) {
-            v.step_jumping
-        } else if self.sys.regimes().contains(&Regime::Contacting) {
-            v.step_contact
-        } else {
-            v.step_flying
-        }
-    }
-
-    /// Time \[s\] of the next cell edge that any pad crosses after `t`, if the disk is a
-    /// grid: there the interpolant's second derivative jumps.
-    fn next_cell_edge(&self, t: f64) -> f64 {
-        let Some((dx, dy)) = self.disk.breakpoint_spacing() else {
-            return f64::INFINITY;
-        };
-        let (v, u) = self.sys.speeds();
-        let mut next = f64::INFINITY;
-        for &(x, y) in self.sys.pads() {
-            for (pos, speed, d) in [(x, v, dx), (y, u, dy)] {
-                if speed == 0.0 {
-                    continue;
-                }
-                let now = pos + speed * t;
-                // Skip an edge we stand on (to a millionth of a cell's crossing time).
-                let eps = 1e-6 * d;
-                let edge = if speed > 0.0 {
-                    ((now + eps) / d).floor() * d + d
-                } else {
-                    ((now - eps) / d).ceil() * d - d
-                };
-                next = next.min(t + (edge - now) / speed);
-            }
-        }
-        next
+        Ok(Runner { params, sys })
     }
 
     fn map_ode(&self, e: OdeError) -> SliderError {
@@ -374,207 +210,59 @@ impl<'a> Runner<'a> {
         }
     }
 
-    /// Contact pressure of pad `i` \[Pa\] at kinematics `k` in regime `r`.
-    fn pressure(&self, i: usize, k: &PadKinematics, t: f64) -> f64 {
-        let f = self.sys.pad_force(i, k, t);
-        let a = self.sys.contacts()[i].contact_radius;
-        f.contact / (std::f64::consts::PI * a * a)
-    }
-
-    /// Maximum gap and peak contact pressure of pad `i` over one accepted step from
-    /// (t0, k0) to (t1, k1) taken in `regime`, counting only what lies in the window.
-    ///
-    /// Between the step's ends the pad's gap is the cubic Hermite of its values and
-    /// rates; its interior maximum is where that cubic is stationary, and the contact
-    /// pressure's interior peak where the linear contact force along it is.
-    fn step_statistics(
-        &self,
-        win: &mut Window,
-        i: usize,
-        regime: Regime,
-        (t0, k0): (f64, &PadKinematics),
-        (t1, k1): (f64, &PadKinematics),
-    ) {
-        let settle = win.start;
-        let hs = t1 - t0;
-        let (m0, m1) = (hs * k0.gap_rate, hs * k1.gap_rate);
-        win.gap(i, k1.gap, t1);
-        // The Hermite basis bounds the cubic: g(s) ≤ max(g0, g1) + 4/27 (|m0| + |m1|),
-        // |g'(s)| ≤ 1.5 |g1 − g0| + |m0| + |m1| on [0, 1]. Where the bound cannot beat
-        // the window's maximum, the interior search is skipped: the same result, cheaper.
-        let wiggle = m0.abs() + m1.abs();
-        let straddles = t0 < settle;
-        if straddles || k0.gap.max(k1.gap) + 4.0 / 27.0 * wiggle > win.pads[i].max_gap {
-            let [c0, c1] = hermite_stationary(k0.gap, m0, k1.gap, m1);
-            let c2 = straddles.then(|| (settle - t0) / hs);
-            for s in [c0, c1, c2].into_iter().flatten() {
-                if t0 + s * hs >= settle {
-                    win.gap(i, hermite(k0.gap, m0, k1.gap, m1, s), t0 + s * hs);
-                }
-            }
-        }
-        // The step's start was the previous step's end, or an event landing whose new
-        // regime's pressure the loop counted there: only the end is new.
-        let mut pmax = self.pressure(i, k1, t1);
-        if regime == Regime::Contacting {
-            let c = self.sys.contacts()[i];
-            let area = std::f64::consts::PI * c.contact_radius * c.contact_radius;
-            let deepest = -(k0.gap.min(k1.gap) - 4.0 / 27.0 * wiggle);
-            let fastest = (1.5 * (k1.gap - k0.gap).abs() + wiggle) / hs;
-            let bound = (c.stiffness * deepest + c.damping * fastest) / area;
-            // The bound is the linear law's; other laws always search.
-            let linear = self.params.contact.law == ContactModel::Linear;
-            if !linear || bound > win.pads[i].max_contact_pressure.max(pmax) {
-                let [a0, a1, a2, a3] = hermite_coefficients(k0.gap, m0, k1.gap, m1);
-                for s in
-                    contact_force_stationary(k0.gap, m0, k1.gap, m1, c.stiffness, c.damping / hs)
-                        .into_iter()
-                        .flatten()
-                {
-                    if t0 + s * hs >= settle {
-                        let k = PadKinematics {
-                            gap: a0 + s * (a1 + s * (a2 + s * a3)),
-                            gap_rate: (a1 + s * (2.0 * a2 + 3.0 * s * a3)) / hs,
-                            disk: 0.0,
-                        };
-                        pmax = pmax.max(self.pressure(i, &k, t0 + s * hs));
-                    }
-                }
-            }
-        }
-        win.pressure(i, pmax);
-    }
-
-    fn sample(&self, traj: &mut Trajectory, t: f64, y: &State) {
-        traj.t.push(t);
-        traj.z.push(y[0]);
-        traj.pitch.push(y[1]);
-        traj.roll.push(y[2]);
-        for i in 0..3 {
-            let k = self.sys.pad(i, t, y);
-            let f = self.sys.pad_force(i, &k, t);
-            let a = self.sys.contacts()[i].contact_radius;
-            traj.gap[i].push(k.gap);
-            traj.disk[i].push(k.disk);
-            traj.regime[i].push(self.sys.states[i].regime);
-            traj.force_z[i].push(f.z);
-            traj.pressure[i].push(f.contact / (std::f64::consts::PI * a * a));
-        }
-    }
-
+    /// The run loop: the policy bounds each step, the stepper takes it, the window
+    /// counts it, the sampler samples it, the observer sees it, and at an event the
+    /// pads switch their regimes.
     fn run<O: Observer + ?Sized>(
         mut self,
         y0: Option<State>,
         observer: &mut O,
     ) -> Result<Run, SliderError> {
         let v = &self.params.solver;
-        let (t_end, settle, dt_out) = (v.duration, v.settle_time, v.output_interval);
         let y0 = match y0 {
             Some(y) => y,
-            None => initial_state(self.params, &self.sys, self.disk)?,
+            None => initial_state(self.params, &self.sys)?,
         };
         self.sys.start(0.0, &y0);
+        let options = stepper_options(self.params);
         let mut stepper =
-            Stepper::new(&self.sys, 0.0, y0, self.options()).map_err(|e| self.map_ode(e))?;
-
-        let mut win = Window::new(settle, t_end);
-        let mut traj = Trajectory::default();
-        let n_out = (t_end / dt_out).floor() as usize + 1;
-        let no_memory = |e: std::collections::TryReserveError| SliderError::OutOfMemory {
-            what: "the trajectory",
-            bytes: (n_out as u64).saturating_mul(crate::budget::BYTES_PER_SAMPLE),
-            reason: e.to_string(),
-        };
-        for c in [&mut traj.t, &mut traj.z, &mut traj.pitch, &mut traj.roll] {
-            c.try_reserve_exact(n_out).map_err(no_memory)?;
-        }
-        for i in 0..3 {
-            for c in [
-                &mut traj.gap[i],
-                &mut traj.disk[i],
-                &mut traj.force_z[i],
-                &mut traj.pressure[i],
-            ] {
-                c.try_reserve_exact(n_out).map_err(no_memory)?;
-            }
-            traj.regime[i].try_reserve_exact(n_out).map_err(no_memory)?;
-        }
+            Stepper::new(&mut self.sys, 0.0, y0, options).map_err(|e| self.map_ode(e))?;
+        let policy = StepPolicy::new(v);
+        let mut window = Window::new(v.settle_time, v.duration, self.params.contact.law);
+        let mut sampler = Sampler::new(v.duration, v.output_interval)?;
         let mut regime_changes = Vec::new();
-        self.sample(&mut traj, 0.0, &y0);
-        let mut next_out = 1usize;
-
-        let mut t0 = 0.0;
-        let mut y_prev = y0;
-        let mut kin_prev = self.sys.kinematics(0.0, &y0);
-        if settle == 0.0 {
-            for (i, k) in kin_prev.iter().enumerate() {
-                win.gap(i, k.gap, 0.0);
-            }
-        }
-        let adaptive = matches!(v.policy, Policy::Adaptive);
-        loop {
-            let remaining = t_end - t0;
-            if remaining <= 1e-12 * t_end {
-                break;
-            }
+        sampler.sample(&self.sys, &y0);
+        let (mut t0, mut kin0) = (0.0, self.sys.kinematics(0.0, &y0));
+        window.open(&kin0);
+        while let Some(h) = policy.bound(&self.sys, t0, v.duration) {
             if stepper.stats().steps >= v.max_steps {
                 return Err(SliderError::StepBudget {
                     t: t0,
-                    duration: t_end,
+                    duration: v.duration,
                     max_steps: v.max_steps,
                 });
             }
-            let mut h = if adaptive {
-                v.max_step
-            } else {
-                self.paper_step()
-            };
-            if adaptive && v.land_on_cells {
-                h = h.min(self.next_cell_edge(t0) - t0);
-            }
-            h = h.min(remaining);
             let during = self.sys.regimes();
-            // f(t0, y0) under the step's regimes: the step's first stage, cached.
-            let f0 = *stepper.derivative_or_eval(&self.sys);
-            let outcome = stepper.step(&self.sys, h).map_err(|e| self.map_ode(e))?;
-            let t1 = stepper.t();
-            let y1 = *stepper.y();
+            let outcome = stepper
+                .step(&mut self.sys, h)
+                .map_err(|e| self.map_ode(e))?;
+            let (t1, y1) = (stepper.t(), *stepper.y());
             // The stepper has just evaluated the events at (t1, y1): the pads are cached.
-            let kin = self.sys.kinematics(t1, &y1);
-
-            // Statistics over the part of [t0, t1] inside the window.
-            // A step ending exactly at the window's start counts its end (t1 = settle),
-            // so every point of the window is some step's end or an event landing.
-            let lo = t0.max(settle);
-            if t1 >= settle {
-                for (i, r) in during.iter().enumerate() {
-                    win.time[i][regime_index(*r)] += t1 - lo;
-                }
-                for i in 0..3 {
-                    self.step_statistics(&mut win, i, during[i], (t0, &kin_prev[i]), (t1, &kin[i]));
-                }
-            }
-
-            // Output samples in (t0, t1], by cubic Hermite interpolation of the state;
-            // the derivatives at both ends are the stepper's own (the next step reuses f1).
-            let mut t_out = next_out as f64 * dt_out;
-            if t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
-                let f1 = *stepper.derivative_or_eval(&self.sys);
-                let hs = t1 - t0;
-                while t_out <= t1 * (1.0 + 1e-14) && next_out < n_out {
-                    let s = ((t_out - t0) / hs).clamp(0.0, 1.0);
-                    let y =
-                        State::from_fn(|r, _| hermite(y_prev[r], hs * f0[r], y1[r], hs * f1[r], s));
-                    self.sample(&mut traj, t_out, &y);
-                    next_out += 1;
-                    t_out = next_out as f64 * dt_out;
-                }
+            let kin1 = self.sys.kinematics(t1, &y1);
+            window.step(&self.sys, &during, (t0, &kin0), (t1, &kin1));
+            if sampler.due(t1) {
+                // Before any switch: the dense output's end derivative is the step's.
+                let dense = stepper
+                    .dense_output(&mut self.sys)
+                    .map_err(|e| self.map_ode(e))?;
+                sampler
+                    .take(&self.sys, &dense)
+                    .map_err(|e| self.map_ode(e))?;
             }
             observer.on_step(t0, t1, &y1, &during);
-
             if let StepOutcome::Event { .. } = outcome {
-                let changes = self.sys.settle_regimes(t1, &y1);
-                for (pad, (from, to)) in changes.into_iter().enumerate() {
+                let switched = self.sys.settle_regimes(t1, &y1);
+                for (pad, (from, to)) in switched.into_iter().enumerate() {
                     if from != to {
                         let change = RegimeChange {
                             t: t1,
@@ -582,84 +270,23 @@ impl<'a> Runner<'a> {
                             from,
                             to,
                         };
-                        if t1 >= settle {
-                            win.pads[pad].events.record(from, to);
-                        }
+                        window.change(&change);
                         observer.on_regime_change(&change);
                         regime_changes.push(change);
                     }
                 }
-                stepper.refresh_events(&self.sys);
-                if t1 >= settle {
-                    // The new regime's pressure at the landing (a damper's jump on touching).
-                    for (i, k) in kin.iter().enumerate() {
-                        win.pressure(i, self.pressure(i, k, t1));
-                    }
-                }
+                stepper.refresh_events(&mut self.sys);
+                window.landing(&self.sys, t1, &kin1);
             }
-            t0 = t1;
-            y_prev = y1;
-            kin_prev = kin;
+            (t0, kin0) = (t1, kin1);
         }
-
-        let span = (win.end - win.start).max(f64::MIN_POSITIVE);
-        for (pad, time) in win.pads.iter_mut().zip(&win.time) {
-            for (f, t) in pad.regime_fractions.iter_mut().zip(time) {
-                *f = t / span;
-            }
-        }
-        let st = stepper.stats();
-        let summary = Summary {
-            z1max: win.pads[0].max_gap,
-            z1max_time: win.pads[0].max_gap_time,
-            max_contact_pressure: win.pads[0].max_contact_pressure,
-            window_start: win.start,
-            window_end: win.end,
-            pads: win.pads,
-            work: Work {
-                steps: st.steps,
-                rejected: st.rejected,
-                rhs_calls: st.rhs_calls,
-                event_calls: st.event_calls,
-                events: st.events,
-                refinements: st.refinements,
-            },
-            seed: self.params.surface.seed,
-            grid: match self.disk {
-                Disk::Grid(s) => Some((s.nx(), s.ny())),
-                _ if self.params.surface.kind == SurfaceKind::Random => {
-                    Some(grid_size(self.params))
-                }
-                _ => None,
-            },
-            params: self.params.clone(),
-        };
+        let span = (window.start, window.end);
+        let pads = window.finish();
+        let summary = Summary::build(pads, span, stepper.stats(), self.params, self.sys.disk());
         Ok(Run {
             summary,
-            trajectory: traj,
+            trajectory: sampler.finish(),
             regime_changes,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn hermite_reproduces_cubics() {
-        // p(s) = s³ − s: p0 = 0, p1 = 0, p'(0) = −1, p'(1) = 2; stationary at 1/√3.
-        let (p0, m0, p1, m1) = (0.0, -1.0, 0.0, 2.0);
-        for s in [0.1, 0.5, 0.9] {
-            approx::assert_relative_eq!(
-                hermite(p0, m0, p1, m1, s),
-                s * s * s - s,
-                max_relative = 1e-14
-            );
-        }
-        let roots = hermite_stationary(p0, m0, p1, m1);
-        let found: Vec<f64> = roots.iter().flatten().copied().collect();
-        assert_eq!(found.len(), 1);
-        approx::assert_relative_eq!(found[0], 1.0 / 3f64.sqrt(), max_relative = 1e-14);
     }
 }
