@@ -1,6 +1,7 @@
 //! Progress bars on stderr: of a run, by simulated time; of a study, by runs finished.
 
 use std::io::IsTerminal;
+use std::ops::ControlFlow;
 
 use hdi::slider::{Observer, Regime, State};
 use hdi::study::{RunRecord, StudyObserver};
@@ -51,7 +52,13 @@ impl Progress {
 }
 
 impl Observer for Progress {
-    fn on_step(&mut self, _t0: f64, t1: f64, _y: &State, _regimes: &[Regime; 3]) {
+    fn on_step(
+        &mut self,
+        _t0: f64,
+        t1: f64,
+        _y: &State,
+        _regimes: &[Regime; 3],
+    ) -> ControlFlow<()> {
         if t1 - self.shown >= self.duration / TICKS as f64 {
             self.shown = t1;
             self.bar
@@ -62,6 +69,7 @@ impl Observer for Progress {
                 self.duration * 1e6
             ));
         }
+        ControlFlow::Continue(())
     }
 }
 

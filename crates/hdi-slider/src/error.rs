@@ -95,6 +95,12 @@ pub enum SliderError {
         /// The budget of steps.
         max_steps: u64,
     },
+    /// The run's observer stopped it ([`crate::Observer::on_step`] returned `Break`).
+    #[error("the run was stopped by its observer at t = {} s", format_float(*.t))]
+    Stopped {
+        /// Time reached, the end of the last step taken \[s\].
+        t: f64,
+    },
     /// Memory for a run's arrays could not be reserved.
     #[error("cannot reserve {} for {what}: {reason}", format_bytes(*.bytes))]
     OutOfMemory {

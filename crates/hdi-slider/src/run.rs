@@ -3,6 +3,7 @@
 //! (`window.rs`), the output sampler (`sampler.rs`) and the observer, switches the
 //! pads' regimes at events, and builds the summary (`summary.rs`).
 
+use std::ops::ControlFlow;
 use std::sync::Arc;
 
 use hdi_forces::Regime;
@@ -21,12 +22,19 @@ use crate::summary::{PadId, RegimeChange, Summary, Trajectory};
 use crate::window::Window;
 
 /// Sees every accepted step and every regime change of a run, without the run storing
-/// them. Every method has an empty default.
+/// them, and may stop the run. Every method has a default that watches nothing and
+/// goes on.
+///
+/// A run stops at the end of the step for which [`Observer::on_step`] returns
+/// [`ControlFlow::Break`], with [`SliderError::Stopped`]: that is how a caller cancels
+/// a run from its progress display, a deadline or a signal (the Python package checks
+/// Ctrl-C there), without a thread of its own or an unwind.
 pub trait Observer {
     /// An accepted step from `t0` to `t1` \[s\], ending in state `y`, taken with the pads
-    /// in `regimes` (the regimes before any switch at `t1`).
-    fn on_step(&mut self, t0: f64, t1: f64, y: &State, regimes: &[Regime; 3]) {
+    /// in `regimes` (the regimes before any switch at `t1`). `Break` stops the run.
+    fn on_step(&mut self, t0: f64, t1: f64, y: &State, regimes: &[Regime; 3]) -> ControlFlow<()> {
         let _ = (t0, t1, y, regimes);
+        ControlFlow::Continue(())
     }
     /// A regime change of one pad.
     fn on_regime_change(&mut self, change: &RegimeChange) {
@@ -259,7 +267,9 @@ impl<'a> Runner<'a> {
                     .take(&self.sys, &dense)
                     .map_err(|e| self.map_ode(e))?;
             }
-            observer.on_step(t0, t1, &y1, &during);
+            if observer.on_step(t0, t1, &y1, &during).is_break() {
+                return Err(SliderError::Stopped { t: t1 });
+            }
             if let StepOutcome::Event { .. } = outcome {
                 let switched = self.sys.settle_regimes(t1, &y1);
                 for (pad, (from, to)) in switched.into_iter().enumerate() {

@@ -6,6 +6,7 @@
 )]
 
 use std::f64::consts::PI;
+use std::ops::ControlFlow;
 use std::sync::Arc;
 
 use hdi_slider::{
@@ -109,8 +110,15 @@ impl HeightField for Bumps {
 struct StepEnds(Vec<f64>);
 
 impl Observer for StepEnds {
-    fn on_step(&mut self, _t0: f64, t1: f64, _y: &State, _regimes: &[Regime; 3]) {
+    fn on_step(
+        &mut self,
+        _t0: f64,
+        t1: f64,
+        _y: &State,
+        _regimes: &[Regime; 3],
+    ) -> ControlFlow<()> {
         self.0.push(t1);
+        ControlFlow::Continue(())
     }
 }
 
@@ -179,4 +187,52 @@ fn threads_share_one_simulation_and_its_disk() {
     let twin = Simulation::with_disk(sim.params().clone(), Arc::clone(sim.shared_disk())).unwrap();
     assert!(Arc::ptr_eq(twin.shared_disk(), sim.shared_disk()));
     assert_eq!(twin.run().unwrap().summary, alone.summary);
+}
+
+/// Stops the run at the end of its `n`-th accepted step, remembering that step's end.
+struct StopAfter {
+    n: usize,
+    ends: Vec<f64>,
+}
+
+impl Observer for StopAfter {
+    fn on_step(
+        &mut self,
+        _t0: f64,
+        t1: f64,
+        _y: &State,
+        _regimes: &[Regime; 3],
+    ) -> ControlFlow<()> {
+        self.ends.push(t1);
+        if self.ends.len() == self.n {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+}
+
+#[test]
+fn an_observer_stops_a_run_at_the_end_of_the_step_it_breaks_on() {
+    let mut p = Params::paper_baseline();
+    p.surface.kind = SurfaceKind::Sinusoidal;
+    p.solver.duration = 50e-6;
+    p.solver.settle_time = 25e-6;
+    let sim = Simulation::new(p).unwrap();
+    let mut stop = StopAfter {
+        n: 500,
+        ends: Vec::new(),
+    };
+    match sim.run_with(&mut stop) {
+        Err(hdi_slider::SliderError::Stopped { t }) => {
+            // No step after the one that broke, and the error says where the run stood.
+            assert_eq!(stop.ends.len(), 500);
+            assert_eq!(t, stop.ends[499]);
+            assert!(t < 50e-6, "stopped before the end: t = {t}");
+        }
+        other => panic!("expected SliderError::Stopped, got {other:?}"),
+    }
+    // The same simulation runs to its end under an observer that never breaks.
+    let whole = sim.run_with(&mut ()).unwrap();
+    assert!(whole.summary.work.steps > 500);
 }
