@@ -291,7 +291,7 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
     };
     let (params, design, sets) =
         candidate_inputs(&study_cfg.params, &study_cfg.design, &search.dims, best)?;
-    write_best(out, &a.config, &study_cfg.params, &params, &design, &sets)?;
+    write_best(out, &a.config, &params, &design, &sets)?;
     eprintln!(
         "best {}: {} of 16 signs, R {:.3} and {:.3}, distance {:.3}; {} candidates in {:.0} s; wrote {}",
         best.name(),
@@ -337,26 +337,28 @@ fn write_record(out: &Path, search: &Search, records: &[Record]) -> Result<(), C
     set.commit().map(|_| ())
 }
 
-/// `best.toml`: the best candidate as a study config: the config's `[design]` (its
-/// searched ranges re-centred) and the model keys that differ from the config's.
+/// `best.toml`: the best candidate as a study config that runs alone (`hdi study
+/// --config best.toml`, no `--preset`, no other file): the config's `[design]` (its
+/// searched ranges re-centred) and every model key in which the candidate differs from
+/// the baseline (the search config's own model tables and preset among them).
 fn write_best(
     out: &Path,
     config: &Path,
-    start: &Params,
     best: &Params,
     design: &Design,
     sets: &[String],
 ) -> Result<(), CliError> {
     let mut s = format!(
-        "# The best candidate of `hdi calibrate --config {}`: its [design] and the\n\
-         # parameters it sets over the config's (every other key as the config gives it).\n\
+        "# The best candidate of `hdi calibrate --config {}`: its [design] and every\n\
+         # parameter in which it differs from the baseline, so that this file alone\n\
+         # reproduces the candidate's study.\n\
          # Searched: {}\n\n",
         config.display(),
         sets.join(" ")
     );
     s.push_str(&design_toml(design));
     let mut section = String::new();
-    for set in config::sets_between(start, best) {
+    for set in config::sets_between(&Params::paper_baseline(), best) {
         let Some((key, value)) = set.split_once('=') else {
             continue;
         };
