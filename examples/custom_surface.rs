@@ -1,5 +1,5 @@
 //! A run over a surface of the user's: the baseline's random disk with a defect, a
-//! Gaussian bump 3 nm high on the trailing pad's track, written as a `HeightField` and
+//! Gaussian bump 8 nm high on the trailing pad's track, written as a `HeightField` and
 //! run through `Disk::custom`. The same disk without the defect runs beside it.
 //!
 //! Run: `cargo run --release --example custom_surface`.
