@@ -34,7 +34,7 @@ use hdi::study::{
 };
 
 use crate::atomic::OutputSet;
-use crate::cli::{Preset, with_preset};
+use crate::cli::Preset;
 use crate::error::CliError;
 
 /// Arguments of `hdi calibrate`.
@@ -221,8 +221,7 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
     };
     search.validate().map_err(CliError::Study)?;
     // The study config without its [search] table: a design and model tables.
-    let study_cfg =
-        crate::study::load_skipping(&a.config, &with_preset(a.preset, &a.set), &["search"])?;
+    let study_cfg = crate::study::load_skipping(&a.config, a.preset, &a.set, &["search"])?;
     let out = &a.out;
     std::fs::create_dir_all(out.join("candidates")).map_err(|source| CliError::OutDir {
         path: out.clone(),

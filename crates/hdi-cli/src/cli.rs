@@ -105,6 +105,11 @@ pub enum Preset {
     /// The calibration of docs/reproduction.md: a 0.1 mg slider, contact damping ratio
     /// 0.05, friction 0.1 (`Params::paper_calibrated()`).
     Calibrated,
+    /// The calibration found by `hdi calibrate --config studies/calibrate.toml`
+    /// (docs/reproduction.md): a 0.084 mg slider 1.10 mm long, its pads moved, damping
+    /// ratio 0.0184 of a fixed 0.386 mg, friction 0.366, a softer suspension
+    /// (`Params::paper_fitted()`).
+    Fitted,
 }
 
 impl Preset {
@@ -115,6 +120,9 @@ impl Preset {
             Preset::Baseline => Vec::new(),
             Preset::Calibrated => {
                 config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
+            }
+            Preset::Fitted => {
+                config::sets_between(&Params::paper_baseline(), &Params::paper_fitted())
             }
         }
     }

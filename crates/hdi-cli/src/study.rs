@@ -134,15 +134,18 @@ impl StudyConfig {
     }
 }
 
-/// Reads a study config: `[design]` (display units) and model tables (SI), with the
-/// `--set` overrides applied to the model. A factor that the design varies may not be
-/// set by a model table or `--set` (the design would silently win).
+/// Reads a study config: `[design]` (display units) and model tables (SI) over the
+/// `preset`, with the `--set` overrides applied to the model. A factor that the design
+/// varies may not be set by a model table or `--set` (the design would silently win);
+/// a preset may hold it (the design's values replace the preset's, as they replace the
+/// baseline's: `--preset calibrated` over Table I's design is a study of the preset's
+/// other parameters).
 ///
 /// # Errors
 /// [`CliError::Config`] for the model tables and for a factor set twice;
 /// [`CliError::Study`] for the design.
-pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
-    load_skipping(path, sets, &[])
+pub fn load(path: &Path, preset: Preset, sets: &[String]) -> Result<StudyConfig, CliError> {
+    load_skipping(path, preset, sets, &[])
 }
 
 /// As [`load`], leaving out the top-level tables `skip` besides `[design]` (a search
@@ -150,7 +153,13 @@ pub fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, CliError> {
 ///
 /// # Errors
 /// As [`load`].
-pub fn load_skipping(path: &Path, sets: &[String], skip: &[&str]) -> Result<StudyConfig, CliError> {
+pub fn load_skipping(
+    path: &Path,
+    preset: Preset,
+    user_sets: &[String],
+    skip: &[&str],
+) -> Result<StudyConfig, CliError> {
+    let sets = &with_preset(preset, user_sets);
     let text = std::fs::read_to_string(path).map_err(|source| {
         CliError::Config(ConfigError::ReadConfig {
             path: path.to_owned(),
@@ -181,7 +190,7 @@ pub fn load_skipping(path: &Path, sets: &[String], skip: &[&str]) -> Result<Stud
             .get(section)
             .and_then(toml::Value::as_table)
             .is_some_and(|t| t.contains_key(name));
-        let in_set = sets
+        let in_set = user_sets
             .iter()
             .rev()
             .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
@@ -346,7 +355,7 @@ pub fn run(a: StudyArgs) -> Result<(), CliError> {
     match a.action {
         Some(StudyAction::Merge(m)) => {
             let cfg = match &m.config {
-                Some(c) => Some(load(c, &with_preset(m.preset, &m.set))?),
+                Some(c) => Some(load(c, m.preset, &m.set)?),
                 None => None,
             };
             let (merged, written) = merge(&m, cfg.as_ref())?;
@@ -372,7 +381,7 @@ pub fn run(a: StudyArgs) -> Result<(), CliError> {
             };
             let shard = shard_of(&a.shard)?;
             let threads = threads_of(a.threads)?;
-            let cfg = load(config, &with_preset(a.preset, &a.set))?;
+            let cfg = load(config, a.preset, &a.set)?;
             let r = study(
                 &cfg,
                 &stem(Some(config)),

@@ -382,6 +382,45 @@ fn the_calibrated_preset_prints_the_calibrated_parameters() {
 }
 
 #[test]
+fn the_fitted_preset_prints_the_fitted_parameters_and_its_study_config_holds_them() {
+    let o = hdi(&["params", "--preset", "fitted"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back: Params = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
+    assert_eq!(back, Params::paper_fitted());
+    // studies/table1-fitted.toml is the preset written out (and the adaptive policy),
+    // so the study runs without --preset; but for the mass and the damping ratio, which
+    // its design varies, over ranges centred on the preset's values (geometric centres;
+    // the bounds are written to three digits, so to 1e-3).
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies/table1-fitted.toml");
+    let loaded = hdi::config::load_except(Some(&config), &[], &["design"]).unwrap();
+    let mut want = Params::paper_fitted();
+    want.slider.mass = loaded.slider.mass;
+    want.contact.damping_ratio = loaded.contact.damping_ratio;
+    want.solver.policy = hdi::slider::Policy::Adaptive;
+    assert_eq!(loaded, want);
+    let text = std::fs::read_to_string(&config).unwrap();
+    let hdi::study::Design::Lhs { ranges, .. } = hdi::study::Design::from_toml_str(&text).unwrap()
+    else {
+        panic!("table1-fitted.toml is a Latin hypercube");
+    };
+    let fitted = Params::paper_fitted();
+    for (factor, value) in [
+        (hdi::study::Factor::Mass, fitted.slider.mass),
+        (
+            hdi::study::Factor::DampingRatio,
+            fitted.contact.damping_ratio,
+        ),
+    ] {
+        let [lo, hi] = ranges[&factor];
+        let centre = (lo * hi).sqrt();
+        assert!(
+            (centre / value - 1.0).abs() < 1e-3,
+            "{factor}: {centre} vs {value}"
+        );
+    }
+}
+
+#[test]
 fn a_run_whose_disk_cannot_fit_in_memory_exits_2_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("big");

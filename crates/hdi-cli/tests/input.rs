@@ -510,3 +510,53 @@ fn every_run_of_every_committed_study_is_within_the_model_s_limits() {
     }
     assert!(checked > 1000, "{checked} runs");
 }
+
+#[test]
+fn every_committed_study_loads_through_the_binary_under_every_preset() {
+    // The loader of `hdi study` refuses a model key that the design overrides; the
+    // committed configs (and the report's commands, which add --preset) must pass it.
+    // One run of each (shard 1 of as many shards as runs), 20 µs long.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies");
+    let tmp = tempfile::tempdir().unwrap();
+    let mut loaded = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        if path.extension().is_none_or(|e| e != "toml") || text.contains("\n[search]") {
+            continue;
+        }
+        let n = hdi::study::Design::from_toml_str(&text)
+            .unwrap()
+            .runs()
+            .unwrap()
+            .len();
+        for preset in ["baseline", "calibrated", "fitted"] {
+            let out = tmp.path().join(format!("{loaded}"));
+            let shard = format!("1/{n}");
+            let o = hdi(&[
+                "study",
+                "--quiet",
+                "--config",
+                path.to_str().unwrap(),
+                "--preset",
+                preset,
+                "--set",
+                "solver.duration=2e-5",
+                "--set",
+                "solver.settle_time=1e-5",
+                "--shard",
+                &shard,
+                "--out",
+                out.to_str().unwrap(),
+            ]);
+            assert!(
+                o.status.success(),
+                "{} --preset {preset}: {}",
+                path.display(),
+                stderr(&o)
+            );
+            loaded += 1;
+        }
+    }
+    assert!(loaded >= 30, "{loaded} studies loaded");
+}

@@ -651,11 +651,42 @@ impl Params {
     ///   lifted trailing pad is then pitched further up until the gimbal holds it,
     ///   microns off the disk, and z1max grows with γ. With μ = 0.1 that threshold is
     ///   123 mJ/m², past the study's range, and z1max falls with γ, as the paper's.
+    #[must_use]
     pub fn paper_calibrated() -> Self {
         let mut p = Self::paper_baseline();
         p.slider.mass = 0.1e-6;
         p.contact.damping_ratio = 0.05;
         p.contact.friction = 0.1;
+        p
+    }
+
+    /// The parameter set found by the calibration search of issue 18 (`hdi calibrate
+    /// --config studies/calibrate.toml`; the ranges are model.md §8's, the record and
+    /// its Table I in `docs/reproduction.md`), rounded to three digits: the best of 48
+    /// candidates, 16 of 16 signs as the paper's on the search's 256-run design. Every
+    /// value not listed is the baseline's.
+    ///
+    /// - A 0.0841 mg slider (the centre of its Table I mass range) 1.10 mm long (the
+    ///   pitch inertia m a²/3 follows), the trailing pad at x = −0.375 mm and the
+    ///   leading pads at x = +0.337 mm, 0.212 mm below the centre of mass.
+    /// - Contact damping ratio 0.0184 referred to a fixed 0.386 mg (c_d does not grow
+    ///   with each run's mass: the reading of the paper's mass trend in
+    ///   `docs/reproduction.md`), friction coefficient 0.366.
+    /// - Suspension 35.2 N/m and 1.68e-5 N m/rad.
+    #[must_use]
+    pub fn paper_fitted() -> Self {
+        let mut p = Self::paper_baseline();
+        p.slider.mass = 8.41e-8;
+        p.slider.length = 1.10e-3;
+        p.slider.pad_depth = 2.12e-4;
+        p.slider.pads[0].x = -3.75e-4;
+        p.slider.pads[1].x = 3.37e-4;
+        p.slider.pads[2].x = 3.37e-4;
+        p.contact.damping_ratio = 0.0184;
+        p.contact.damping_mass = Some(3.86e-7);
+        p.contact.friction = 0.366;
+        p.suspension.stiffness = 35.2;
+        p.suspension.pitch_stiffness = 1.68e-5;
         p
     }
 
