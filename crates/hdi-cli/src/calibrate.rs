@@ -229,6 +229,9 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
     })?;
     let responses = paper_responses();
     let mut records: Vec<Record> = Vec::new();
+    // The wall times of an earlier call on this folder: a candidate whose study is
+    // already complete keeps the time it took then, not the instant of its resumption.
+    let earlier = earlier_wall_times(out);
     let started = Instant::now();
     let record = search
         .run(|c| {
@@ -271,11 +274,20 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
                     )
                 );
             }
+            let mut wall_time = t0.elapsed().as_secs_f64();
+            if let Some(before) = earlier.get(&c.name()) {
+                // The earlier call's time, plus whatever ran now (a resumed candidate).
+                wall_time = if summary.ran == 0 {
+                    *before
+                } else {
+                    before + wall_time
+                };
+            }
             records.push(Record {
                 name: c.name(),
                 candidate: c.clone(),
                 score,
-                wall_time: t0.elapsed().as_secs_f64(),
+                wall_time,
             });
             write_record(out, &search, &records).map_err(|e| StudyError::Io {
                 path: out.clone(),
@@ -303,6 +315,28 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
         out.join("best.toml").display()
     );
     Ok(())
+}
+
+/// The wall time \[s\] of each candidate in an earlier `search.json` of `out`, by name
+/// (empty when there is none, or it cannot be read: the times are then this call's).
+fn earlier_wall_times(out: &Path) -> std::collections::HashMap<String, f64> {
+    let Ok(text) = std::fs::read_to_string(out.join("search.json")) else {
+        return std::collections::HashMap::new();
+    };
+    let Ok((_, records)) =
+        serde_json::from_str::<(serde_json::Value, Vec<serde_json::Value>)>(&text)
+    else {
+        return std::collections::HashMap::new();
+    };
+    records
+        .iter()
+        .filter_map(|r| {
+            Some((
+                r.get("name")?.as_str()?.to_owned(),
+                r.get("wall_time")?.as_f64()?,
+            ))
+        })
+        .collect()
 }
 
 /// `search.csv` and `search.json`: every candidate so far.

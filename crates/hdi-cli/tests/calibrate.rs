@@ -112,14 +112,19 @@ fn a_small_search_records_its_candidates_and_its_best_reproduces_alone() {
     assert_eq!(rows(&again.join("runs.csv")), rows(&candidate));
 
     // A rerun resumes: every candidate's study is complete, so nothing runs again and
-    // the record is the same.
+    // the record is the same, its wall times included (each candidate keeps the time
+    // it took, not the instant of its resumption).
     let before: Vec<Vec<u8>> = scored
         .iter()
         .map(|s| std::fs::read(out.join("candidates").join(&s.0).join("runs.csv")).unwrap())
         .collect();
+    let record = std::fs::read_to_string(out.join("search.csv")).unwrap();
     let o = hdi(&args);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(rows(&out.join("search.csv")), search);
+    assert_eq!(
+        std::fs::read_to_string(out.join("search.csv")).unwrap(),
+        record
+    );
     for (s, bytes) in scored.iter().zip(&before) {
         let now = std::fs::read(out.join("candidates").join(&s.0).join("runs.csv")).unwrap();
         assert_eq!(&now, bytes, "{} ran again", s.0);
