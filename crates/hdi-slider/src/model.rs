@@ -6,7 +6,7 @@ use nalgebra::SVector;
 
 use hdi_forces::{ContactLaw, Meniscus, PadForce, PadLaw, PadState, Regime};
 use hdi_ode::System;
-use hdi_surface::HeightField;
+use hdi_surface::{HeightField, Sample};
 
 use crate::disk::Disk;
 use crate::error::SliderError;
@@ -34,20 +34,29 @@ pub struct PadKinematics {
     pub disk: f64,
 }
 
-/// The bit patterns of (t, y), the key of the kinematics cache.
-type Key = [u64; 7];
+/// Times whose disk samples [`Tripad::kinematics`] keeps: enough for every distinct
+/// time of one step-doubling trial (t + h/4, t + h/2, t + 3h/4, t + h, and the second
+/// half step's own end t + h/2 + h/2, which may round apart from t + h), so that the
+/// trial, the event functions at its end and the next step's first stage sample the
+/// disk once per time.
+const DISK_TIMES: usize = 6;
 
-#[inline]
-fn key(t: f64, y: &State) -> Key {
-    [
-        t.to_bits(),
-        y[0].to_bits(),
-        y[1].to_bits(),
-        y[2].to_bits(),
-        y[3].to_bits(),
-        y[4].to_bits(),
-        y[5].to_bits(),
-    ]
+/// The disk under the three pads at the last [`DISK_TIMES`] times
+/// [`Tripad::kinematics`] sampled, keyed by the bits of t, replaced in turn.
+///
+/// Where a pad is over the disk depends on t alone (the disk moves at (V, U) under a
+/// body that pitches and rolls about its own centre, model.md §2), so the samples at a
+/// time serve every state at that time: a Gill step's second and third stages (both at
+/// t + h/2), the stepper's event functions at a step's end (the fourth stage's time),
+/// the next step's first stage, and the half steps of a step-doubling trial.
+#[derive(Debug, Clone)]
+struct DiskCache {
+    /// The bits of each entry's t \[s\].
+    times: [u64; DISK_TIMES],
+    /// The three pads' samples at each entry's t.
+    samples: [[Sample; 3]; DISK_TIMES],
+    /// The entry the next miss replaces.
+    next: usize,
 }
 
 /// The tripad over its disk, with the discrete state (bridges, regimes) of each pad.
@@ -58,10 +67,12 @@ fn key(t: f64, y: &State) -> Key {
 /// stays smooth over the step.
 ///
 /// The right-hand side and the event functions sample the disk under the three pads
-/// through [`Tripad::kinematics`], which keeps the last point it evaluated: the stepper
-/// evaluates the events at a step's end and the next step's first stage at the same
-/// (t, y), and the pair then costs one set of three samples, not two. The kinematics do
-/// not depend on the regimes or bridges, so a regime switch leaves the cache valid. The
+/// through [`Tripad::kinematics`], which keeps the samples of the last few times it
+/// evaluated (the disk under the pads depends on t alone): a Gill step's two middle
+/// stages share one set of three samples, the stepper's events at a step's end and the
+/// next step's first stage share the last stage's, and a step-doubling trial samples
+/// each of its distinct times once (4 or 5 sets instead of 11). The disk does not
+/// depend on the regimes or bridges, so a regime switch leaves the cache valid. The
 /// cache is a plain field, written through the `&mut self` of [`hdi_ode::System`], so a
 /// `Tripad` is `Send` and `Sync`.
 #[derive(Debug, Clone)]
@@ -82,10 +93,8 @@ pub struct Tripad {
     contacts: [PadContact; 3],
     /// Bridge state and regime of each pad; the regime is fixed between events.
     pub states: [PadState; 3],
-    /// Key (the bits of t and y) of the last point [`Tripad::kinematics`] evaluated...
-    last_key: Key,
-    /// ... and the three pads' kinematics there (always the pair of a real evaluation).
-    last_pads: [PadKinematics; 3],
+    /// The disk under the pads at the last few times sampled (see [`DiskCache`]).
+    disk_cache: DiskCache,
 }
 
 impl Tripad {
@@ -151,12 +160,16 @@ impl Tripad {
                 left_film_at: 0.0,
                 regime: Regime::Flying,
             }; 3],
-            last_key: key(0.0, &State::zeros()),
-            last_pads: [PadKinematics::default(); 3],
+            disk_cache: DiskCache {
+                times: [0; DISK_TIMES],
+                samples: [[Sample::default(); 3]; DISK_TIMES],
+                next: 0,
+            },
         };
-        // Fill the cache with a real evaluation, so that key and values always agree.
-        let (t, y) = (0.0, State::zeros());
-        sys.last_pads = [sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)];
+        // Fill every entry with a real evaluation at t = 0 (whose bits are the 0 keys),
+        // so that a key and its samples always agree.
+        let at_zero = sys.disk_at(0.0);
+        sys.disk_cache.samples = [at_zero; DISK_TIMES];
         Ok(sys)
     }
 
@@ -212,6 +225,23 @@ impl Tripad {
     pub fn pad(&self, i: usize, t: f64, y: &State) -> PadKinematics {
         let (x, yy) = self.pads[i];
         let s = self.disk.sample(x + self.velocity * t, yy + self.seek * t);
+        self.over(i, &s, y)
+    }
+
+    /// The disk under the three pads at time t \[s\] (pads 0, 1, 2).
+    #[inline]
+    fn disk_at(&self, t: f64) -> [Sample; 3] {
+        let at = |i: usize| {
+            let (x, yy) = self.pads[i];
+            self.disk.sample(x + self.velocity * t, yy + self.seek * t)
+        };
+        [at(0), at(1), at(2)]
+    }
+
+    /// Pad `i`'s kinematics in state y over the disk sample `s` under it.
+    #[inline]
+    fn over(&self, i: usize, s: &Sample, y: &State) -> PadKinematics {
+        let (x, yy) = self.pads[i];
         let zp = y[0] + x * y[1] + yy * y[2];
         let zpd = y[3] + x * y[4] + yy * y[5];
         PadKinematics {
@@ -222,25 +252,36 @@ impl Tripad {
     }
 
     /// Height, rate and disk under the three pads at time t \[s\] and state y, the values
-    /// of [`Tripad::pad`] for pads 0, 1, 2.
+    /// of [`Tripad::pad`] for pads 0, 1, 2, bit for bit.
     ///
-    /// The last point evaluated is cached, keyed by the bit patterns of t and y: asked
-    /// again at the same point (the events at a step's end, then the next step's first
-    /// stage), it returns the stored values, bit for bit what it would compute.
+    /// The disk samples of the last few times are kept, keyed by the bit pattern of t
+    /// (the disk under the pads depends on t alone): asked at a time it has sampled
+    /// (the second and third stages of a Gill step share t + h/2, the events at a step's
+    /// end share the last stage's t, the half steps of a doubling trial share the full
+    /// step's times), it computes the gaps from the stored samples, the same samples it
+    /// would take again.
     #[inline]
     #[must_use]
     pub fn kinematics(&mut self, t: f64, y: &State) -> [PadKinematics; 3] {
-        let k = key(t, y);
-        let last = &self.last_key;
-        // Element by element (an array `==` of 56 bytes becomes a memcmp call); t first,
-        // as it differs at most stages.
-        if (0..7).all(|r| last[r] == k[r]) {
-            return self.last_pads;
-        }
-        let pads = [self.pad(0, t, y), self.pad(1, t, y), self.pad(2, t, y)];
-        self.last_key = k;
-        self.last_pads = pads;
-        pads
+        let key = t.to_bits();
+        let c = &self.disk_cache;
+        let s = match c.times.iter().position(|&k| k == key) {
+            Some(e) => c.samples[e],
+            None => {
+                let s = self.disk_at(t);
+                let c = &mut self.disk_cache;
+                let e = c.next;
+                c.times[e] = key;
+                c.samples[e] = s;
+                c.next = (e + 1) % DISK_TIMES;
+                s
+            }
+        };
+        [
+            self.over(0, &s[0], y),
+            self.over(1, &s[1], y),
+            self.over(2, &s[2], y),
+        ]
     }
 
     /// Force on pad `i` in its current regime.
@@ -318,6 +359,34 @@ impl System<6> for Tripad {
 mod tests {
     use super::*;
     use crate::params::Params;
+
+    /// The cached kinematics are [`Tripad::pad`]'s, bit for bit, whether the time is new,
+    /// held, or evicted and sampled again, for any state at that time.
+    #[test]
+    fn kinematics_from_the_disk_cache_are_the_pads_bit_for_bit() {
+        let mut p = Params::paper_baseline();
+        p.disk.seek_speed = 3.0; // the disk moves along Y too
+        let disk = Disk::Sinusoid(hdi_surface::Sinusoid {
+            amplitude: 2e-9,
+            wavelength: 37e-6,
+            phase: 0.3,
+            amplitude_y: 1e-9,
+            wavelength_y: 53e-6,
+            phase_y: 0.0,
+        });
+        let mut sys = Tripad::new(&p, disk).unwrap();
+        let bits =
+            |k: &[PadKinematics; 3]| k.map(|k| [k.gap, k.gap_rate, k.disk].map(f64::to_bits));
+        // Times revisited after 1 … 2·DISK_TIMES others (held, then evicted), and
+        // a different state at each visit.
+        let times: Vec<f64> = (0..40u32).map(|k| f64::from(k % 13) * 1.7e-9).collect();
+        for (n, &t) in times.iter().enumerate() {
+            let c = f64::from(u32::try_from(n).unwrap());
+            let y = State::new(1e-9 * c, 1e-6, -2e-6 * c, 0.1, -3.0 * c, 2.0);
+            let expect = [sys.pad(0, t, &y), sys.pad(1, t, &y), sys.pad(2, t, &y)];
+            assert_eq!(bits(&sys.kinematics(t, &y)), bits(&expect), "t = {t:e}");
+        }
+    }
 
     /// The generalised forces are the virtual-work derivatives of model.md §3: perturb
     /// each coordinate, move every pad bottom by ∂p/∂q, and the work of the pad forces

@@ -37,7 +37,7 @@ fn the_main_types_are_send_and_sync_as_documented() {
     send_sync::<StudySummary>();
     // Errors can cross threads and be boxed as `dyn Error + Send + Sync`.
     send_sync::<hdi::Error>();
-    // The equations of motion keep their cache of the last pad kinematics in plain
+    // The equations of motion keep their cache of the disk under the pads in plain
     // fields (hdi_ode::System takes `&mut self`), so they are shared like the rest.
     send_sync::<hdi::slider::Tripad>();
 }
