@@ -50,7 +50,8 @@ impl Observer for () {}
 pub struct Run {
     /// Maxima, regime fractions, event counts, work.
     pub summary: Summary,
-    /// The state and pad quantities at the output interval.
+    /// The state and pad quantities at the output interval; empty when the simulation
+    /// keeps no trajectory ([`Simulation::keep_trajectory`]).
     pub trajectory: Trajectory,
     /// Every regime change of every pad, over the whole run.
     pub regime_changes: Vec<RegimeChange>,
@@ -63,6 +64,8 @@ pub struct Run {
 pub struct Simulation {
     params: Params,
     disk: Arc<Disk>,
+    /// Whether a run keeps its trajectory ([`Simulation::keep_trajectory`]).
+    keep_trajectory: bool,
 }
 
 impl Simulation {
@@ -73,7 +76,11 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Self, SliderError> {
         params.validate()?;
         let disk = Arc::new(build_disk(&params)?);
-        Ok(Simulation { params, disk })
+        Ok(Simulation {
+            params,
+            disk,
+            keep_trajectory: true,
+        })
     }
 
     /// A simulation over a disk of the caller's: any [`Disk`], such as
@@ -88,7 +95,20 @@ impl Simulation {
         Ok(Simulation {
             params,
             disk: disk.into(),
+            keep_trajectory: true,
         })
+    }
+
+    /// Whether its runs keep their trajectory (by default they do). Without it a run
+    /// reserves and fills no trajectory (16 numbers and 3 regimes a sample: 10 MB for
+    /// the baseline's 80 001 samples) and skips the samples' disk lookups and forces;
+    /// [`Run::trajectory`] is then empty, and everything else of the run (summary,
+    /// regime changes, work counters) is the same, bit for bit. A study, which reads
+    /// only the summary, runs without it.
+    #[must_use]
+    pub fn keep_trajectory(mut self, keep: bool) -> Self {
+        self.keep_trajectory = keep;
+        self
     }
 
     /// The parameters.
@@ -122,7 +142,7 @@ impl Simulation {
     /// # Errors
     /// As [`Simulation::run`].
     pub fn run_with<O: Observer + ?Sized>(&self, observer: &mut O) -> Result<Run, SliderError> {
-        Runner::new(&self.params, Arc::clone(&self.disk))?.run(None, observer)
+        Runner::new(self, Arc::clone(&self.disk))?.run(None, observer)
     }
 
     /// Runs the simulation from the state `y0` at t = 0 instead of the start of
@@ -141,7 +161,7 @@ impl Simulation {
                 regimes: "initial state".to_owned(),
             });
         }
-        Runner::new(&self.params, Arc::clone(&self.disk))?.run(Some(y0), observer)
+        Runner::new(self, Arc::clone(&self.disk))?.run(Some(y0), observer)
     }
 }
 
@@ -187,13 +207,18 @@ pub fn initial_state(params: &Params, sys: &Tripad) -> Result<State, SliderError
 /// One run in progress: its parameters and its model.
 struct Runner<'a> {
     params: &'a Params,
+    keep_trajectory: bool,
     sys: Tripad,
 }
 
 impl<'a> Runner<'a> {
-    fn new(params: &'a Params, disk: Arc<Disk>) -> Result<Self, SliderError> {
-        let sys = Tripad::new(params, disk)?;
-        Ok(Runner { params, sys })
+    fn new(sim: &'a Simulation, disk: Arc<Disk>) -> Result<Self, SliderError> {
+        let sys = Tripad::new(&sim.params, disk)?;
+        Ok(Runner {
+            params: &sim.params,
+            keep_trajectory: sim.keep_trajectory,
+            sys,
+        })
     }
 
     fn map_ode(&self, e: OdeError) -> SliderError {
@@ -237,7 +262,7 @@ impl<'a> Runner<'a> {
             Stepper::new(&mut self.sys, 0.0, y0, options).map_err(|e| self.map_ode(e))?;
         let policy = StepPolicy::new(v);
         let mut window = Window::new(v.settle_time, v.duration, self.params.contact.law);
-        let mut sampler = Sampler::new(v.duration, v.output_interval)?;
+        let mut sampler = Sampler::new(v.duration, v.output_interval, self.keep_trajectory)?;
         let mut regime_changes = Vec::new();
         sampler.sample(&self.sys, &y0);
         let (mut t0, mut kin0) = (0.0, self.sys.kinematics(0.0, &y0));

@@ -16,15 +16,28 @@ pub(crate) struct Sampler {
     n: usize,
     /// Index of the next sample.
     next: usize,
+    /// Whether the samples are kept (else only counted: the run still asks the stepper
+    /// for the dense output where a sample falls, so that its work is the same).
+    keep: bool,
     traj: Trajectory,
 }
 
 impl Sampler {
     /// A sampler for a run of `t_end` \[s\] at the interval `dt` \[s\], its columns
     /// reserved (no allocation in the run's loop), or [`SliderError::OutOfMemory`] when
-    /// the system cannot give them (never an allocation abort).
-    pub(crate) fn new(t_end: f64, dt: f64) -> Result<Self, SliderError> {
+    /// the system cannot give them (never an allocation abort). With `keep` false it
+    /// reserves nothing and its trajectory stays empty.
+    pub(crate) fn new(t_end: f64, dt: f64, keep: bool) -> Result<Self, SliderError> {
         let n = (t_end / dt).floor() as usize + 1;
+        if !keep {
+            return Ok(Sampler {
+                dt,
+                n,
+                next: 0,
+                keep,
+                traj: Trajectory::default(),
+            });
+        }
         let no_memory = |e: std::collections::TryReserveError| SliderError::OutOfMemory {
             what: "the trajectory",
             bytes: (n as u64).saturating_mul(crate::budget::BYTES_PER_SAMPLE),
@@ -49,6 +62,7 @@ impl Sampler {
             dt,
             n,
             next: 0,
+            keep,
             traj,
         })
     }
@@ -67,6 +81,10 @@ impl Sampler {
     /// The next sample, at the state `y` of the model at its time: the state, and each
     /// pad's gap, disk, regime, vertical force and contact pressure.
     pub(crate) fn sample(&mut self, sys: &Tripad, y: &State) {
+        if !self.keep {
+            self.next += 1;
+            return;
+        }
         let t = self.next_time();
         let traj = &mut self.traj;
         traj.t.push(t);
@@ -94,6 +112,10 @@ impl Sampler {
     /// steps follow each other and the samples are taken in order).
     pub(crate) fn take(&mut self, sys: &Tripad, dense: &DenseStep<6>) -> Result<(), OdeError> {
         while self.due(dense.t1) {
+            if !self.keep {
+                self.next += 1;
+                continue;
+            }
             let y = dense.interpolate(self.next_time().min(dense.t1))?;
             self.sample(sys, &y);
         }
@@ -135,7 +157,7 @@ mod tests {
     fn samples_are_taken_at_every_interval_inside_each_step() {
         let sys = Tripad::new(&Params::paper_baseline(), Disk::Flat).unwrap();
         // a run of 1 s at 0.25 s: samples at 0, 0.25, 0.5, 0.75, 1
-        let mut s = Sampler::new(1.0, 0.25).unwrap();
+        let mut s = Sampler::new(1.0, 0.25, true).unwrap();
         s.sample(&sys, &State::zeros());
         assert!(!s.due(0.2));
         for (t0, t1) in [(0.0, 0.3), (0.3, 0.4), (0.4, 0.9), (0.9, 1.0)] {
@@ -158,7 +180,7 @@ mod tests {
     #[test]
     fn a_sample_a_hair_past_a_step_s_end_is_taken_at_the_end() {
         let sys = Tripad::new(&Params::paper_baseline(), Disk::Flat).unwrap();
-        let mut s = Sampler::new(1.0, 0.5).unwrap();
+        let mut s = Sampler::new(1.0, 0.5, true).unwrap();
         s.sample(&sys, &State::zeros());
         // the step ends 1e-16 s short of the sample at 0.5 (a relative 2e-16 < 1e-14)
         let t1 = 0.5 - 1e-16;
@@ -167,5 +189,26 @@ mod tests {
         let traj = s.finish();
         assert_eq!(traj.t, [0.0, 0.5]);
         assert_eq!(traj.z[1], 1e-3 * t1);
+    }
+
+    #[test]
+    fn a_sampler_that_keeps_nothing_counts_the_same_samples() {
+        let sys = Tripad::new(&Params::paper_baseline(), Disk::Flat).unwrap();
+        let mut kept = Sampler::new(1.0, 0.25, true).unwrap();
+        let mut counted = Sampler::new(1.0, 0.25, false).unwrap();
+        for s in [&mut kept, &mut counted] {
+            s.sample(&sys, &State::zeros());
+            for (t0, t1) in [(0.0, 0.3), (0.3, 0.4), (0.4, 0.9)] {
+                s.take(&sys, &line(t0, t1)).unwrap();
+                assert_eq!(s.due(1.0), true);
+            }
+        }
+        // The same samples fell due (the run asks for the dense output at the same
+        // steps), and none was stored.
+        assert_eq!(kept.next, counted.next);
+        assert_eq!(kept.next, 4);
+        assert!(counted.traj.t.is_empty() && counted.traj.t.capacity() == 0);
+        assert!(counted.traj.gap.iter().all(|c| c.capacity() == 0));
+        assert_eq!(kept.finish().t.len(), 4);
     }
 }
