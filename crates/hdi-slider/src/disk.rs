@@ -4,7 +4,7 @@
 use std::fmt;
 use std::sync::Arc;
 
-use hdi_surface::{HeightField, MovingAverage, Sample, Sinusoid, Surface};
+use hdi_surface::{HeightField, MovingAverage, MovingAverageWorkspace, Sample, Sinusoid, Surface};
 
 use crate::error::SliderError;
 use crate::params::{Params, SurfaceKind};
@@ -145,6 +145,21 @@ pub const MAX_GRID_NODES: usize = 1 << 28;
 /// # Errors
 /// [`SliderError::Surface`] when generation or reading fails.
 pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
+    build_disk_with(params, &mut MovingAverageWorkspace::new())
+}
+
+/// Builds the disk of the run's parameters as [`build_disk`] does, bit for bit, with a
+/// random surface generated in `workspace` ([`MovingAverage::generate_with`]): a thread
+/// that builds many disks (a study's worker) keeps one workspace and reuses its FFT
+/// plans and work arrays when the grid's shape repeats, and its filter when only the
+/// rms and the seed change. The other kinds do not use it.
+///
+/// # Errors
+/// As [`build_disk`].
+pub fn build_disk_with(
+    params: &Params,
+    workspace: &mut MovingAverageWorkspace,
+) -> Result<Disk, SliderError> {
     let f = &params.surface;
     match f.kind {
         SurfaceKind::Flat => Ok(Disk::Flat),
@@ -176,7 +191,7 @@ pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
             };
             Ok(Disk::Grid(
                 generator
-                    .generate(f.seed)?
+                    .generate_with(f.seed, workspace)?
                     .with_interpolation(f.interpolation),
             ))
         }

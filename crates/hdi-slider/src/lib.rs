@@ -80,7 +80,9 @@ pub use budget::{
     BYTES_PER_SAMPLE, FALLBACK_MEMORY, GRID_BYTES_PER_NODE, MemoryBudget, MemoryEstimate,
     MemoryPart, RANDOM_BYTES_PER_NODE, available_memory, run_memory, surface_memory,
 };
-pub use disk::{Disk, MAX_GRID_NODES, build_disk, disk_grid, grid_size, smooth_size};
+pub use disk::{
+    Disk, MAX_GRID_NODES, build_disk, build_disk_with, disk_grid, grid_size, smooth_size,
+};
 pub use disk_stats::{
     AcfRow, DiskStats, Grid, Measured, Target, disk_stats, report_lags, target_acf,
 };
@@ -106,6 +108,10 @@ pub use summary::{
     EventCounts, PadId, PadSummary, REGIMES, RegimeChange, Summary, Trajectory, Work, regime_index,
     regime_name,
 };
+
+/// The work arrays of random-surface generation, from [`hdi_surface`]: kept by a thread
+/// across runs ([`Simulation::new_with`], [`build_disk_with`]).
+pub use hdi_surface::MovingAverageWorkspace;
 
 /// The regimes of a pad and the transitions between them, from [`hdi_forces`].
 pub use hdi_forces::{Regime, Transition};

@@ -8,10 +8,10 @@ use std::sync::Arc;
 
 use hdi_forces::Regime;
 use hdi_ode::{OdeError, StepOutcome, Stepper};
-use hdi_surface::HeightField;
+use hdi_surface::{HeightField, MovingAverageWorkspace};
 use nalgebra::{Matrix3, Vector3};
 
-use crate::disk::{Disk, build_disk};
+use crate::disk::{Disk, build_disk_with};
 use crate::error::SliderError;
 use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, State, Tripad};
 use crate::params::{Params, Start};
@@ -74,8 +74,21 @@ impl Simulation {
     /// # Errors
     /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
     pub fn new(params: Params) -> Result<Self, SliderError> {
+        Simulation::new_with(params, &mut MovingAverageWorkspace::new())
+    }
+
+    /// Validates the parameters and builds their disk as [`Simulation::new`] does, bit
+    /// for bit, generating a random surface in `workspace` ([`build_disk_with`]): a
+    /// thread that runs many simulations keeps one workspace for all of them.
+    ///
+    /// # Errors
+    /// As [`Simulation::new`].
+    pub fn new_with(
+        params: Params,
+        workspace: &mut MovingAverageWorkspace,
+    ) -> Result<Self, SliderError> {
         params.validate()?;
-        let disk = Arc::new(build_disk(&params)?);
+        let disk = Arc::new(build_disk_with(&params, workspace)?);
         Ok(Simulation {
             params,
             disk,

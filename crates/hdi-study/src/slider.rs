@@ -2,7 +2,9 @@
 //! [`hdi_slider::Params`], its seed on the surface, the run's responses, and the
 //! study's identity (the full parameters of every run).
 
-use hdi_slider::{Params, Regime, Run, Simulation, regime_index};
+use std::cell::RefCell;
+
+use hdi_slider::{MovingAverageWorkspace, Params, Regime, Run, Simulation, regime_index};
 
 use crate::design::RunSpec;
 use crate::error::StudyError;
@@ -94,7 +96,8 @@ fn params_json(params: &Params) -> String {
 }
 
 /// A named scalar of a finished run: one column of `runs.csv`, one response a study can
-/// fit.
+/// fit. [`simulate_run`] evaluates it on a run without its trajectory: it reads the
+/// summary (or the regime changes).
 pub struct RunResponse {
     /// The name (a column of `runs.csv`: letters, digits and `_`).
     pub name: String,
@@ -137,8 +140,21 @@ pub fn paper_responses() -> Vec<RunResponse> {
     ]
 }
 
-/// Runs one simulation of a study: builds the run's disk, integrates, and evaluates
-/// `responses`.
+thread_local! {
+    /// The generation work arrays of the thread's last random disk, kept for its next
+    /// run: a study's worker builds hundreds of disks, and one of the same grid shape
+    /// (or the same filter) reuses its FFT plans and arrays (or its filter) instead of
+    /// allocating and computing them again. It never changes a surface's bits.
+    static WORKSPACE: RefCell<MovingAverageWorkspace> =
+        RefCell::new(MovingAverageWorkspace::new());
+}
+
+/// Runs one simulation of a study: builds the run's disk (in the calling thread's
+/// generation workspace, kept from its previous run), integrates without keeping a
+/// trajectory ([`Simulation::keep_trajectory`]: a study records scalars, and the
+/// trajectory of a baseline run is 10 MB), and evaluates `responses` on the run, whose
+/// [`Run::trajectory`](hdi_slider::Run::trajectory) is therefore empty. The summary, the
+/// regime changes and the work are those of a run that keeps it, bit for bit.
 ///
 /// # Errors
 /// The slider's error, as text (a study records it with the run).
@@ -147,8 +163,12 @@ pub fn simulate_run(
     spec: &RunSpec,
     responses: &[RunResponse],
 ) -> Result<Vec<f64>, String> {
-    let run = Simulation::new(run_params(params, spec))
-        .and_then(|s| s.run())
+    let sim = WORKSPACE
+        .with(|w| Simulation::new_with(run_params(params, spec), &mut w.borrow_mut()))
+        .map_err(|e| e.to_string())?;
+    let run = sim
+        .keep_trajectory(false)
+        .run()
         .map_err(|e| e.to_string())?;
     Ok(responses.iter().map(|r| (r.of)(&run)).collect())
 }
@@ -304,6 +324,38 @@ mod tests {
         for r in &runs {
             let g = hdi_slider::grid_size(&run_params(&p, r));
             assert_eq!((Some(g.0), Some(g.1)), (p.surface.nx, p.surface.ny));
+        }
+    }
+
+    #[test]
+    fn a_study_run_is_a_fresh_run_bit_for_bit() {
+        // simulate_run reuses the thread's workspace and keeps no trajectory; its
+        // responses are those of a fresh simulation that keeps one, to the bit, through
+        // a change of grid shape (λ* = 80 widens the grid to 640 cells), of filter (λ*)
+        // and of rms and seed alone (the filter reused).
+        let mut base = Params::paper_baseline();
+        base.solver.policy = hdi_slider::Policy::Adaptive;
+        base.solver.duration = 2e-5;
+        base.solver.settle_time = 1e-5;
+        let runs = crate::grid(
+            5,
+            Factor::LambdaStar,
+            &[10.0, 80.0],
+            Some((Factor::Rms, &[1e-9, 2e-9])),
+            1,
+        )
+        .unwrap();
+        let responses = paper_responses();
+        for spec in runs.iter().chain(&runs) {
+            let got = simulate_run(&base, spec, &responses).unwrap();
+            let run = Simulation::new(run_params(&base, spec))
+                .unwrap()
+                .run()
+                .unwrap();
+            assert!(!run.trajectory.t.is_empty());
+            let want: Vec<f64> = responses.iter().map(|r| (r.of)(&run)).collect();
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got), bits(&want), "{spec:?}");
         }
     }
 
