@@ -57,6 +57,8 @@ struct DiskCache {
     samples: [[Sample; 3]; DISK_TIMES],
     /// The entry the next miss replaces.
     next: usize,
+    /// The entry the last call used.
+    last: usize,
 }
 
 /// The tripad over its disk, with the discrete state (bridges, regimes) of each pad.
@@ -164,6 +166,7 @@ impl Tripad {
                 times: [0; DISK_TIMES],
                 samples: [[Sample::default(); 3]; DISK_TIMES],
                 next: 0,
+                last: 0,
             },
         };
         // Fill every entry with a real evaluation at t = 0 (whose bits are the 0 keys),
@@ -265,18 +268,28 @@ impl Tripad {
     pub fn kinematics(&mut self, t: f64, y: &State) -> [PadKinematics; 3] {
         let key = t.to_bits();
         let c = &self.disk_cache;
-        let s = match c.times.iter().position(|&k| k == key) {
-            Some(e) => c.samples[e],
+        // The entry last used first: the second of a Gill step's middle stages, the
+        // events at a step's end and the next step's first stage each ask again for
+        // the time asked just before.
+        let hit = if c.times[c.last] == key {
+            Some(c.last)
+        } else {
+            c.times.iter().position(|&k| k == key)
+        };
+        let e = match hit {
+            Some(e) => e,
             None => {
                 let s = self.disk_at(t);
                 let c = &mut self.disk_cache;
                 let e = c.next;
                 c.times[e] = key;
                 c.samples[e] = s;
-                c.next = (e + 1) % DISK_TIMES;
-                s
+                c.next = if e + 1 == DISK_TIMES { 0 } else { e + 1 };
+                e
             }
         };
+        self.disk_cache.last = e;
+        let s = &self.disk_cache.samples[e];
         [
             self.over(0, &s[0], y),
             self.over(1, &s[1], y),
