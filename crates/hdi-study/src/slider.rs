@@ -2,9 +2,7 @@
 //! [`hdi_slider::Params`], its seed on the surface, the run's responses, and the
 //! study's identity (the full parameters of every run).
 
-use std::cell::RefCell;
-
-use hdi_slider::{MovingAverageWorkspace, Params, Regime, Run, Simulation, regime_index};
+use hdi_slider::{Params, Regime, Run, Simulation, regime_index};
 
 use crate::design::RunSpec;
 use crate::error::StudyError;
@@ -140,21 +138,17 @@ pub fn paper_responses() -> Vec<RunResponse> {
     ]
 }
 
-thread_local! {
-    /// The generation work arrays of the thread's last random disk, kept for its next
-    /// run: a study's worker builds hundreds of disks, and one of the same grid shape
-    /// (or the same filter) reuses its FFT plans and arrays (or its filter) instead of
-    /// allocating and computing them again. It never changes a surface's bits.
-    static WORKSPACE: RefCell<MovingAverageWorkspace> =
-        RefCell::new(MovingAverageWorkspace::new());
-}
-
-/// Runs one simulation of a study: builds the run's disk (in the calling thread's
-/// generation workspace, kept from its previous run), integrates without keeping a
+/// Runs one simulation of a study: builds the run's disk, integrates without keeping a
 /// trajectory ([`Simulation::keep_trajectory`]: a study records scalars, and the
 /// trajectory of a baseline run is 10 MB), and evaluates `responses` on the run, whose
 /// [`Run::trajectory`](hdi_slider::Run::trajectory) is therefore empty. The summary, the
 /// regime changes and the work are those of a run that keeps it, bit for bit.
+///
+/// Each disk is generated afresh. A generation workspace kept by each worker thread
+/// ([`Simulation::new_with`]) was tried on Table I and left out: its runs differ in
+/// grid shape and filter (V and λ* vary), so it saved no time (161 s of CPU either
+/// way), and what it kept between runs raised the study's peak memory from 197 to
+/// 300 MB (`docs/performance.md`).
 ///
 /// # Errors
 /// The slider's error, as text (a study records it with the run).
@@ -163,9 +157,7 @@ pub fn simulate_run(
     spec: &RunSpec,
     responses: &[RunResponse],
 ) -> Result<Vec<f64>, String> {
-    let sim = WORKSPACE
-        .with(|w| Simulation::new_with(run_params(params, spec), &mut w.borrow_mut()))
-        .map_err(|e| e.to_string())?;
+    let sim = Simulation::new(run_params(params, spec)).map_err(|e| e.to_string())?;
     let run = sim
         .keep_trajectory(false)
         .run()
@@ -329,10 +321,9 @@ mod tests {
 
     #[test]
     fn a_study_run_is_a_fresh_run_bit_for_bit() {
-        // simulate_run reuses the thread's workspace and keeps no trajectory; its
-        // responses are those of a fresh simulation that keeps one, to the bit, through
-        // a change of grid shape (λ* = 80 widens the grid to 640 cells), of filter (λ*)
-        // and of rms and seed alone (the filter reused).
+        // simulate_run keeps no trajectory; its responses are those of a simulation
+        // that keeps one, to the bit, over grids of two shapes (λ* = 80 widens the grid
+        // to 640 cells) and two rms.
         let mut base = Params::paper_baseline();
         base.solver.policy = hdi_slider::Policy::Adaptive;
         base.solver.duration = 2e-5;
