@@ -48,13 +48,18 @@ const DISK_TIMES: usize = 6;
 /// body that pitches and rolls about its own centre, model.md §2), so the samples at a
 /// time serve every state at that time: a Gill step's second and third stages (both at
 /// t + h/2), the stepper's event functions at a step's end (the fourth stage's time),
-/// the next step's first stage, and the half steps of a step-doubling trial.
+/// the next step's first stage, and the half steps of a step-doubling trial. Each entry
+/// keeps what the kinematics read, as plain numbers (no `Sample` is stored and read
+/// back: a 24-byte struct written in one width and read in another stalls the store
+/// buffer).
 #[derive(Debug, Clone)]
 struct DiskCache {
     /// The bits of each entry's t \[s\].
     times: [u64; DISK_TIMES],
-    /// The three pads' samples at each entry's t.
-    samples: [[Sample; 3]; DISK_TIMES],
+    /// The disk height z_d under each pad \[m\].
+    height: [[f64; 3]; DISK_TIMES],
+    /// The rate of the disk under each pad, V ∂s/∂X + U ∂s/∂Y \[m/s\].
+    rate: [[f64; 3]; DISK_TIMES],
     /// The entry the next miss replaces.
     next: usize,
     /// The entry the last call used.
@@ -164,15 +169,17 @@ impl Tripad {
             }; 3],
             disk_cache: DiskCache {
                 times: [0; DISK_TIMES],
-                samples: [[Sample::default(); 3]; DISK_TIMES],
+                height: [[0.0; 3]; DISK_TIMES],
+                rate: [[0.0; 3]; DISK_TIMES],
                 next: 0,
                 last: 0,
             },
         };
         // Fill every entry with a real evaluation at t = 0 (whose bits are the 0 keys),
-        // so that a key and its samples always agree.
-        let at_zero = sys.disk_at(0.0);
-        sys.disk_cache.samples = [at_zero; DISK_TIMES];
+        // so that a key and its values always agree.
+        let (height, rate) = sys.disk_at(0.0);
+        sys.disk_cache.height = [height; DISK_TIMES];
+        sys.disk_cache.rate = [rate; DISK_TIMES];
         Ok(sys)
     }
 
@@ -228,41 +235,56 @@ impl Tripad {
     pub fn pad(&self, i: usize, t: f64, y: &State) -> PadKinematics {
         let (x, yy) = self.pads[i];
         let s = self.disk.sample(x + self.velocity * t, yy + self.seek * t);
-        self.over(i, &s, y)
+        self.over(i, s.height, self.disk_rate(&s), y)
     }
 
-    /// The disk under the three pads at time t \[s\] (pads 0, 1, 2).
+    /// The rate of the disk's surface under a pad, V ∂s/∂X + U ∂s/∂Y \[m/s\], at sample `s`.
     #[inline]
-    fn disk_at(&self, t: f64) -> [Sample; 3] {
+    fn disk_rate(&self, s: &Sample) -> f64 {
+        self.velocity * s.slope_x + self.seek * s.slope_y
+    }
+
+    /// The disk's height \[m\] and rate \[m/s\] under the three pads at time t \[s\].
+    #[inline]
+    fn disk_at(&self, t: f64) -> ([f64; 3], [f64; 3]) {
         let at = |i: usize| {
             let (x, yy) = self.pads[i];
             self.disk.sample(x + self.velocity * t, yy + self.seek * t)
         };
-        [at(0), at(1), at(2)]
+        let s = [at(0), at(1), at(2)];
+        (
+            [s[0].height, s[1].height, s[2].height],
+            [
+                self.disk_rate(&s[0]),
+                self.disk_rate(&s[1]),
+                self.disk_rate(&s[2]),
+            ],
+        )
     }
 
-    /// Pad `i`'s kinematics in state y over the disk sample `s` under it.
+    /// Pad `i`'s kinematics in state y over the disk at height `disk` \[m\] rising at
+    /// `rate` \[m/s\] under it.
     #[inline]
-    fn over(&self, i: usize, s: &Sample, y: &State) -> PadKinematics {
+    fn over(&self, i: usize, disk: f64, rate: f64, y: &State) -> PadKinematics {
         let (x, yy) = self.pads[i];
         let zp = y[0] + x * y[1] + yy * y[2];
         let zpd = y[3] + x * y[4] + yy * y[5];
         PadKinematics {
-            gap: zp - s.height,
-            gap_rate: zpd - (self.velocity * s.slope_x + self.seek * s.slope_y),
-            disk: s.height,
+            gap: zp - disk,
+            gap_rate: zpd - rate,
+            disk,
         }
     }
 
     /// Height, rate and disk under the three pads at time t \[s\] and state y, the values
     /// of [`Tripad::pad`] for pads 0, 1, 2, bit for bit.
     ///
-    /// The disk samples of the last few times are kept, keyed by the bit pattern of t
-    /// (the disk under the pads depends on t alone): asked at a time it has sampled
-    /// (the second and third stages of a Gill step share t + h/2, the events at a step's
-    /// end share the last stage's t, the half steps of a doubling trial share the full
-    /// step's times), it computes the gaps from the stored samples, the same samples it
-    /// would take again.
+    /// The disk's height and rate under the pads at the last few times are kept, keyed
+    /// by the bit pattern of t (the disk under the pads depends on t alone): asked at a
+    /// time it has sampled (the second and third stages of a Gill step share t + h/2,
+    /// the events at a step's end share the last stage's t, the half steps of a
+    /// doubling trial share the full step's times), it computes the gaps from the kept
+    /// values, those it would compute again.
     #[inline]
     #[must_use]
     pub fn kinematics(&mut self, t: f64, y: &State) -> [PadKinematics; 3] {
@@ -276,24 +298,28 @@ impl Tripad {
         } else {
             c.times.iter().position(|&k| k == key)
         };
-        let e = match hit {
-            Some(e) => e,
+        let (height, rate) = match hit {
+            Some(e) => {
+                let kept = (c.height[e], c.rate[e]);
+                self.disk_cache.last = e;
+                kept
+            }
             None => {
-                let s = self.disk_at(t);
+                let (height, rate) = self.disk_at(t);
                 let c = &mut self.disk_cache;
                 let e = c.next;
                 c.times[e] = key;
-                c.samples[e] = s;
+                c.height[e] = height;
+                c.rate[e] = rate;
                 c.next = if e + 1 == DISK_TIMES { 0 } else { e + 1 };
-                e
+                c.last = e;
+                (height, rate)
             }
         };
-        self.disk_cache.last = e;
-        let s = &self.disk_cache.samples[e];
         [
-            self.over(0, &s[0], y),
-            self.over(1, &s[1], y),
-            self.over(2, &s[2], y),
+            self.over(0, height[0], rate[0], y),
+            self.over(1, height[1], rate[1], y),
+            self.over(2, height[2], rate[2], y),
         ]
     }
 
