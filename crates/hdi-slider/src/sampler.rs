@@ -200,7 +200,7 @@ mod tests {
             s.sample(&sys, &State::zeros());
             for (t0, t1) in [(0.0, 0.3), (0.3, 0.4), (0.4, 0.9)] {
                 s.take(&sys, &line(t0, t1)).unwrap();
-                assert_eq!(s.due(1.0), true);
+                assert!(s.due(1.0), "the sample at t = 1 is still to come");
             }
         }
         // The same samples fell due (the run asks for the dense output at the same
