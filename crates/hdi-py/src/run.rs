@@ -1,0 +1,292 @@
+//! `hdi.simulate`: one run with the GIL released, its summary as the JSON of
+//! `summary.json`, its trajectory as NumPy arrays that take over the run's own vectors
+//! (no copy, no Python object per sample), and Ctrl-C.
+//!
+//! ## Stopping a run
+//!
+//! A run checks every [`CHECK_EVERY`] accepted steps whether it should stop: a flag
+//! (set by a study that was interrupted), and, on Python's main thread (the one thread
+//! where Python runs its signal handlers), every [`SIGNAL_PERIOD`] of wall time,
+//! Python's pending signals (`Python::attach(|py| py.check_signals())`, which raises
+//! `KeyboardInterrupt` after a Ctrl-C).
+//!
+//! The run loop of hdi-slider has no way to stop early: its [`Observer`] only watches.
+//! Until it has one, [`stop_run`] unwinds out of the observer with
+//! [`std::panic::resume_unwind`] (which calls no panic hook: nothing is printed), and
+//! [`run_watched`] catches exactly that payload at the run's boundary; the run's state
+//! is dropped on the way, as at any early return. When `Observer::on_step` returns
+//! `ControlFlow<()>` (or the loop takes a stop flag), [`stop_run`] becomes
+//! `return ControlFlow::Break(())` and [`run_watched`] a match on the run's result.
+
+use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use hdi::slider::{
+    Disk, Observer, Params, Regime, Run, RunReport, Simulation, SliderError, State, Trajectory,
+    regime_index,
+};
+use hdi::surface::Surface;
+use numpy::{PyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{Kind, err, slider_err};
+use crate::params::PyParams;
+
+/// Accepted steps between two looks at the stop flag and the clock.
+pub const CHECK_EVERY: u32 = 256;
+
+/// Wall time between two looks at Python's signals.
+pub const SIGNAL_PERIOD: Duration = Duration::from_millis(50);
+
+/// The payload that [`stop_run`] unwinds with.
+pub struct Stopped;
+
+/// Stops the run in progress (see the module's docs).
+fn stop_run() -> ! {
+    resume_unwind(Box::new(Stopped))
+}
+
+/// Watches a run for a reason to stop it: a flag, and Python's signals.
+pub struct Watch<'a> {
+    stop: &'a AtomicBool,
+    signals: bool,
+    steps: u32,
+    last: Instant,
+    /// The exception of the signal handler that stopped the run (`KeyboardInterrupt`).
+    pub error: Option<PyErr>,
+}
+
+impl<'a> Watch<'a> {
+    /// Stops when `stop` is set, and, with `signals`, when a Python signal handler
+    /// raises (then `stop` is set too).
+    pub fn new(stop: &'a AtomicBool, signals: bool) -> Self {
+        Watch {
+            stop,
+            signals,
+            steps: 0,
+            last: Instant::now(),
+            error: None,
+        }
+    }
+}
+
+impl Observer for Watch<'_> {
+    #[inline]
+    fn on_step(&mut self, _t0: f64, _t1: f64, _y: &State, _regimes: &[Regime; 3]) {
+        self.steps = self.steps.wrapping_add(1);
+        if !self.steps.is_multiple_of(CHECK_EVERY) {
+            return;
+        }
+        if self.stop.load(Ordering::Relaxed) {
+            stop_run();
+        }
+        if self.signals && self.last.elapsed() >= SIGNAL_PERIOD {
+            self.last = Instant::now();
+            if let Err(e) = Python::attach(|py| py.check_signals()) {
+                self.error = Some(e);
+                self.stop.store(true, Ordering::Relaxed);
+                stop_run();
+            }
+        }
+    }
+}
+
+/// Runs `sim` under `watch`: `Err(Stopped)` if the watch stopped it.
+pub fn run_watched(sim: &Simulation, watch: &mut Watch<'_>) -> Result<Result<Run, SliderError>, Stopped> {
+    match catch_unwind(AssertUnwindSafe(|| sim.run_with(watch))) {
+        Ok(result) => Ok(result),
+        Err(payload) if payload.is::<Stopped>() => Err(Stopped),
+        Err(payload) => resume_unwind(payload),
+    }
+}
+
+/// Whether the calling thread is Python's main thread, where signal handlers run.
+pub fn on_main_thread(py: Python<'_>) -> PyResult<bool> {
+    let threading = py.import("threading")?;
+    let main = threading.call_method0("main_thread")?;
+    let current = threading.call_method0("current_thread")?;
+    Ok(main.is(&current))
+}
+
+/// A user's height grid: heights \[m\] row-major, shape (n_y, n_x), spacings \[m\].
+struct Heights {
+    values: Vec<f64>,
+    nx: usize,
+    ny: usize,
+    dx: f64,
+    dy: f64,
+}
+
+/// What a finished run hands to Python: the report's JSON and the run.
+struct Finished {
+    report: String,
+    run: Run,
+}
+
+/// Builds the simulation (the disk of `params`, or `heights`) and runs it.
+fn run_native(
+    params: Params,
+    heights: Option<Heights>,
+    signals: bool,
+) -> Result<Finished, PyErr> {
+    let start = Instant::now();
+    let kind = params.surface.kind;
+    let sim = match heights {
+        None => Simulation::new(params),
+        Some(h) => {
+            let surface = Surface::from_heights(h.nx, h.ny, h.dx, h.dy, h.values)
+                .map_err(|e| err(Kind::Config, format!("surface: {e}")))?
+                .with_interpolation(params.surface.interpolation);
+            Simulation::with_disk(params, Disk::Grid(surface))
+        }
+    }
+    .map_err(|e| slider_err(kind, &e))?;
+    let stop = AtomicBool::new(false);
+    let mut watch = Watch::new(&stop, signals);
+    let run = match run_watched(&sim, &mut watch) {
+        Ok(result) => result.map_err(|e| slider_err(kind, &e))?,
+        Err(Stopped) => {
+            return Err(watch
+                .error
+                .unwrap_or_else(|| err(Kind::Run, "the run was stopped")));
+        }
+    };
+    let report = RunReport::new(&run, start.elapsed().as_secs_f64());
+    let report = serde_json::to_string(&report).map_err(|e| err(Kind::Run, e.to_string()))?;
+    Ok(Finished { report, run })
+}
+
+/// The trajectory's columns in the order of `Trajectory::column_names()`, each a NumPy
+/// array that owns the run's own vector (the regimes as their index 0–3, in float64).
+fn columns<'py>(py: Python<'py>, traj: Trajectory) -> PyResult<Bound<'py, PyDict>> {
+    let names = Trajectory::column_names();
+    // Where each column of `columns()` lives, to check the order taken below.
+    let expected: Vec<Option<*const f64>> = traj
+        .columns()
+        .iter()
+        .map(|c| match c {
+            hdi::slider::Column::Values(v) => Some(v.as_ptr()),
+            hdi::slider::Column::Regimes(_) => None,
+        })
+        .collect();
+    let Trajectory {
+        t,
+        z,
+        pitch,
+        roll,
+        gap,
+        disk,
+        regime,
+        force_z,
+        pressure,
+    } = traj;
+    let mut ordered: Vec<Vec<f64>> = vec![t, z, pitch, roll];
+    for (((g, d), r), (f, p)) in gap
+        .into_iter()
+        .zip(disk)
+        .zip(regime)
+        .zip(force_z.into_iter().zip(pressure))
+    {
+        let r: Vec<f64> = r.iter().map(|&x| regime_index(x) as f64).collect();
+        ordered.extend([g, d, r, f, p]);
+    }
+    let same_order = ordered.len() == expected.len()
+        && ordered
+            .iter()
+            .zip(&expected)
+            .all(|(v, e)| e.is_none_or(|p| p == v.as_ptr()));
+    if !same_order || names.len() != ordered.len() {
+        return Err(err(
+            Kind::Run,
+            "internal: the columns of hdi_slider::Trajectory changed; update hdi-py's run.rs",
+        ));
+    }
+    let dict = PyDict::new(py);
+    for (name, v) in names.into_iter().zip(ordered) {
+        dict.set_item(name, PyArray1::from_vec(py, v))?;
+    }
+    Ok(dict)
+}
+
+/// The regime changes as arrays: time \[s\], pad (1–3), regimes before and after (their
+/// index 0–3).
+fn changes<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
+    let c = &run.regime_changes;
+    let dict = PyDict::new(py);
+    dict.set_item("t_s", PyArray1::from_vec(py, c.iter().map(|c| c.t).collect()))?;
+    dict.set_item(
+        "pad",
+        PyArray1::from_vec(py, c.iter().map(|c| c.pad.number() as i64).collect()),
+    )?;
+    dict.set_item(
+        "from",
+        PyArray1::from_vec(py, c.iter().map(|c| regime_index(c.from) as i64).collect()),
+    )?;
+    dict.set_item(
+        "to",
+        PyArray1::from_vec(py, c.iter().map(|c| regime_index(c.to) as i64).collect()),
+    )?;
+    Ok(dict)
+}
+
+/// Runs one simulation of `params` (over `heights` \[m\], shape (n_y, n_x), spacings
+/// `dx`, `dy` \[m\], when given): returns the text of `summary.json`, the columns of
+/// `trajectory.csv` and the regime changes.
+#[pyfunction]
+#[pyo3(signature = (params, heights=None, dx=None, dy=None))]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    params: PyRef<'py, PyParams>,
+    heights: Option<PyReadonlyArray2<'py, f64>>,
+    dx: Option<f64>,
+    dy: Option<f64>,
+) -> PyResult<(String, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+    let mut p = params.inner.clone();
+    drop(params);
+    let heights = match heights {
+        None => None,
+        Some(a) => {
+            let (ny, nx) = a.as_array().dim();
+            let values = match a.as_slice() {
+                Ok(s) => s.to_vec(),
+                Err(_) => a.as_array().iter().copied().collect(),
+            };
+            let h = Heights {
+                values,
+                nx,
+                ny,
+                dx: dx.unwrap_or(p.surface.dx),
+                dy: dy.unwrap_or(p.surface.dy),
+            };
+            // The record of the run: the grid it ran over.
+            p.surface.dx = h.dx;
+            p.surface.dy = h.dy;
+            p.surface.nx = Some(nx);
+            p.surface.ny = Some(ny);
+            Some(h)
+        }
+    };
+    let signals = on_main_thread(py)?;
+    let finished = py.detach(move || run_native(p, heights, signals))?;
+    let changes = changes(py, &finished.run)?;
+    let columns = columns(py, finished.run.trajectory)?;
+    Ok((finished.report, columns, changes))
+}
+
+/// The wall time \[s\] of `hdi.simulate`'s work done in Rust alone (building the
+/// disk, the run, the report and its JSON), for measuring what calling from Python
+/// adds.
+#[pyfunction]
+pub fn rust_wall_time(py: Python<'_>, params: PyRef<'_, PyParams>) -> PyResult<f64> {
+    let p = params.inner.clone();
+    drop(params);
+    py.detach(move || {
+        let start = Instant::now();
+        let f = run_native(p, None, false)?;
+        let wall = start.elapsed().as_secs_f64();
+        drop(f);
+        Ok(wall)
+    })
+}

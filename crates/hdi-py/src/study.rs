@@ -1,0 +1,570 @@
+//! `hdi.study`: a study config run into a study folder as `hdi study` runs it (the same
+//! design, parameters and identity, so that the command line and Python resume each
+//! other's folders), and `runs.csv` read back as columns.
+//!
+//! The config reading, the shard and thread arguments and the outputs written once
+//! every run is there are those of `crates/hdi-cli/src/study.rs` (binary-internal,
+//! hence restated here): keep the two in step.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+
+use hdi::config::{self, ConfigError, Origin};
+use hdi::slider::{Params, Simulation};
+use hdi::study::{
+    Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
+    RunRecord, RunResponse, RunSpec, Shard, Sink, StudyDir, StudyError, TableOne, factor_key,
+    paper_responses, partial_residuals, plot_coefficients, plot_one_factor,
+    plot_partial_residuals, run_params, slider_study,
+};
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::errors::{Kind, config_err, err, study_err};
+use crate::run::{SIGNAL_PERIOD, Stopped, Watch, on_main_thread, run_watched};
+
+/// The top-level table of a study config that holds the design.
+const DESIGN_TABLE: &str = "design";
+
+/// The files a study folder gets besides `study.json` and `runs.csv` (as `hdi study`).
+const REGRESSION_FILES: [&str; 6] = [
+    "regression.json",
+    "regression.md",
+    "coefficients.svg",
+    "analysis.json",
+    "analysis.md",
+    "residuals.svg",
+];
+
+/// The fewest runs for which `analysis.*` is written (as `hdi study`).
+const ANALYSIS_MIN_RUNS: usize = 64;
+
+/// A study config: its design, its runs, the model parameters of its other tables.
+struct StudyConfig {
+    design: Design,
+    runs: Vec<RunSpec>,
+    params: Params,
+}
+
+/// An error of the study's input or run, before it becomes a Python exception.
+enum Failure {
+    Config(ConfigError),
+    Study(StudyError),
+}
+
+impl Failure {
+    fn into_py(self, sets: &[String]) -> PyErr {
+        match self {
+            Failure::Config(e) => config_err(&e, sets),
+            Failure::Study(e) => study_err(&e),
+        }
+    }
+}
+
+/// Reads a study config as `hdi study --config` does: `[design]` (display units) and
+/// model tables (SI) with `sets` laid over them; a factor that the design varies may
+/// not be set by a model table or `sets`.
+fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|source| {
+        Failure::Config(ConfigError::ReadConfig {
+            path: path.to_owned(),
+            source,
+        })
+    })?;
+    let params = config::load_except(Some(path), sets, &[DESIGN_TABLE]).map_err(Failure::Config)?;
+    let design = Design::from_toml_str(&text).map_err(|e| match e {
+        StudyError::ConfigParse { line, message } => Failure::Config(ConfigError::BadValue {
+            key: DESIGN_TABLE.to_owned(),
+            origin: Some(Origin::File {
+                path: path.to_owned(),
+                line,
+            }),
+            message,
+        }),
+        other => Failure::Study(other),
+    })?;
+    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
+    for f in design.sets() {
+        let key = factor_key(f);
+        let (section, name) = key.split_once('.').unwrap_or((key, ""));
+        let in_file = table
+            .get(section)
+            .and_then(toml::Value::as_table)
+            .is_some_and(|t| t.contains_key(name));
+        let in_set = sets
+            .iter()
+            .rev()
+            .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
+        let origin = match (in_set, in_file) {
+            (Some(s), _) => Some(Origin::Set(s.clone())),
+            (None, true) => Some(Origin::File {
+                path: path.to_owned(),
+                line: line_of_key(&text, section, name),
+            }),
+            (None, false) => None,
+        };
+        if let Some(origin) = origin {
+            return Err(Failure::Config(ConfigError::BadValue {
+                key: key.to_owned(),
+                origin: Some(origin),
+                message: format!(
+                    "the design sets {f} in every run, so {key} here would be ignored: leave \
+                     it out of the config's tables and --set (design.fixed fixes a factor)"
+                ),
+            }));
+        }
+    }
+    let runs = design.runs().map_err(Failure::Study)?;
+    let mut params = params;
+    if design.shared_surface() {
+        hdi::study::share_surface(&mut params, &runs);
+    }
+    Ok(StudyConfig {
+        design,
+        runs,
+        params,
+    })
+}
+
+/// 1-based line of `name` inside `[section]` of a TOML text (1 if not found).
+fn line_of_key(text: &str, section: &str, name: &str) -> usize {
+    let mut in_section = false;
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if l.starts_with('[') {
+            in_section = l.trim_matches(['[', ']', ' ']) == section;
+        } else if in_section && l.split('=').next().is_some_and(|k| k.trim() == name) {
+            return i + 1;
+        }
+    }
+    1
+}
+
+/// The shard: `K/N`, or `slurm` for a job array's environment.
+fn shard_of(arg: &str) -> Result<Shard, Failure> {
+    if arg != "slurm" {
+        return arg.parse().map_err(Failure::Study);
+    }
+    let var = |name: &str| -> Result<usize, Failure> {
+        let v = std::env::var(name).unwrap_or_default();
+        v.trim().parse().map_err(|_| {
+            Failure::Config(ConfigError::BadValue {
+                key: "shard".into(),
+                origin: None,
+                message: format!(
+                    "`slurm` reads {name}, which is `{v}`: run it inside a Slurm job array \
+                     (sbatch --array), or give shard=\"K/N\""
+                ),
+            })
+        })
+    };
+    let (id, min, count) = (
+        var("SLURM_ARRAY_TASK_ID")?,
+        var("SLURM_ARRAY_TASK_MIN")?,
+        var("SLURM_ARRAY_TASK_COUNT")?,
+    );
+    Shard::new(id.saturating_sub(min), count).map_err(Failure::Study)
+}
+
+/// The thread count: `threads`, else `SLURM_CPUS_PER_TASK` when set, else the
+/// library's default (one per core).
+fn threads_of(flag: Option<usize>) -> Result<Option<usize>, Failure> {
+    if flag.is_some() {
+        return Ok(flag);
+    }
+    match std::env::var("SLURM_CPUS_PER_TASK") {
+        Ok(v) if !v.trim().is_empty() => v.trim().parse().map(Some).map_err(|_| {
+            Failure::Config(ConfigError::BadValue {
+                key: "SLURM_CPUS_PER_TASK".into(),
+                origin: None,
+                message: format!("`{v}` is not a thread count; give threads=N"),
+            })
+        }),
+        _ => Ok(None),
+    }
+}
+
+/// A study folder that takes no failed run once the study is being stopped: the runs
+/// cut short by the stop are not recorded (they run again on resume), and the refusal
+/// ends the executor's loop.
+struct Stoppable<'a, S> {
+    inner: S,
+    stop: &'a AtomicBool,
+}
+
+impl<S: Sink> Sink for Stoppable<'_, S> {
+    fn begin(
+        &mut self,
+        manifest: &Manifest,
+        retry_failed: bool,
+    ) -> Result<Vec<RunRecord>, StudyError> {
+        self.inner.begin(manifest, retry_failed)
+    }
+
+    fn push(&mut self, record: &RunRecord) -> Result<(), StudyError> {
+        if self.stop.load(Ordering::Relaxed) && record.result.is_err() {
+            return Err(StudyError::Io {
+                path: PathBuf::from("(study)"),
+                source: std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted"),
+            });
+        }
+        self.inner.push(record)
+    }
+
+    fn finish(&mut self, records: &[RunRecord]) -> Result<(), StudyError> {
+        self.inner.finish(records)
+    }
+}
+
+/// One run of a study, as `hdi::study::simulate_run`, stopped when `stop` is set.
+fn simulate_run(
+    params: &Params,
+    spec: &RunSpec,
+    responses: &[RunResponse],
+    stop: &AtomicBool,
+) -> Result<Vec<f64>, String> {
+    if stop.load(Ordering::Relaxed) {
+        return Err("interrupted".to_owned());
+    }
+    let sim = Simulation::new(run_params(params, spec)).map_err(|e| e.to_string())?;
+    let mut watch = Watch::new(stop, false);
+    match run_watched(&sim, &mut watch) {
+        Ok(Ok(run)) => Ok(responses.iter().map(|r| (r.of)(&run)).collect()),
+        Ok(Err(e)) => Err(e.to_string()),
+        Err(Stopped) => Err("interrupted".to_owned()),
+    }
+}
+
+/// What a call of `hdi.study` did.
+#[pyclass(module = "hdi", name = "StudyRun", frozen, get_all)]
+pub struct StudyRun {
+    /// Runs in the design.
+    pub design_runs: usize,
+    /// Runs in this shard.
+    pub shard_runs: usize,
+    /// Runs of the shard that the folder held already, and skipped.
+    pub skipped: usize,
+    /// Runs executed by this call.
+    pub ran: usize,
+    /// Runs of the shard that finished, this call or before.
+    pub ok: usize,
+    /// Runs of the shard that failed, this call or before.
+    pub failed: usize,
+    /// The files written besides `study.json` and `runs.csv`.
+    pub written: Vec<PathBuf>,
+    /// What could not be made (no regression for a one-factor design, …), one line each.
+    pub notes: Vec<String>,
+}
+
+#[pymethods]
+impl StudyRun {
+    fn __repr__(&self) -> String {
+        format!(
+            "hdi.StudyRun(design_runs={}, shard_runs={}, skipped={}, ran={}, ok={}, failed={})",
+            self.design_runs, self.shard_runs, self.skipped, self.ran, self.ok, self.failed
+        )
+    }
+}
+
+/// Runs the study of `config` into `out` as `hdi study --config CONFIG --out OUT`
+/// does, with `preset` and `sets` (`KEY=VALUE`, over the config's model tables).
+#[pyfunction]
+#[pyo3(signature = (config, out, preset="baseline", sets=Vec::new(), shard=None, threads=None, retry_failed=false))]
+#[allow(clippy::too_many_arguments)]
+pub fn study(
+    py: Python<'_>,
+    config: PathBuf,
+    out: PathBuf,
+    preset: &str,
+    sets: Vec<String>,
+    shard: Option<String>,
+    threads: Option<usize>,
+    retry_failed: bool,
+) -> PyResult<StudyRun> {
+    let mut all_sets = match preset {
+        "baseline" => Vec::new(),
+        "calibrated" => config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated()),
+        other => {
+            return Err(err(
+                Kind::Config,
+                format!("preset: `{other}` is not a preset: expected baseline or calibrated"),
+            ));
+        }
+    };
+    all_sets.extend(sets.iter().cloned());
+    let fail = |f: Failure| f.into_py(&sets);
+    let shard = shard_of(shard.as_deref().unwrap_or("0/1")).map_err(fail)?;
+    let threads = threads_of(threads).map_err(fail)?;
+    let cfg = load(&config, &all_sets).map_err(fail)?;
+    let stem = config
+        .file_stem()
+        .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned());
+    let signals = on_main_thread(py)?;
+    py.detach(|| execute(&cfg, &stem, &out, shard, threads, retry_failed, signals))
+        .map_err(|f| match f {
+            Interrupt::Signal(e) => e,
+            Interrupt::Failed(f) => f.into_py(&sets),
+        })
+}
+
+/// Why [`execute`] did not finish.
+enum Interrupt {
+    /// A signal handler raised (`KeyboardInterrupt`).
+    Signal(PyErr),
+    /// The study failed.
+    Failed(Failure),
+}
+
+/// Runs the study on a thread of its own while this one looks at Python's signals
+/// (with `signals`); then writes the regression and plots when every run is there.
+fn execute(
+    cfg: &StudyConfig,
+    stem: &str,
+    out: &Path,
+    shard: Shard,
+    threads: Option<usize>,
+    retry_failed: bool,
+    signals: bool,
+) -> Result<StudyRun, Interrupt> {
+    let failed = |e: StudyError| Interrupt::Failed(Failure::Study(e));
+    let responses = paper_responses();
+    let mut s = slider_study(&cfg.params, &cfg.runs, &responses)
+        .map_err(failed)?
+        .design(cfg.design.clone())
+        .shard(shard)
+        .retry_failed(retry_failed);
+    if let Some(n) = threads {
+        s = s.threads(n).map_err(failed)?;
+    }
+    let stop = AtomicBool::new(false);
+    let mut sink = Stoppable {
+        inner: StudyDir::open(out).map_err(failed)?,
+        stop: &stop,
+    };
+    let (done_tx, done_rx) = mpsc::channel::<()>();
+    let mut signal_error = None;
+    let result = std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            let r = s.run(&mut sink, |spec| {
+                simulate_run(&cfg.params, spec, &responses, &stop)
+            });
+            let _ = done_tx.send(());
+            r
+        });
+        loop {
+            match done_rx.recv_timeout(SIGNAL_PERIOD) {
+                Ok(()) | Err(mpsc::RecvTimeoutError::Disconnected) => break,
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    if signals
+                        && signal_error.is_none()
+                        && let Err(e) = Python::attach(|py| py.check_signals())
+                    {
+                        signal_error = Some(e);
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                }
+            }
+        }
+        worker
+            .join()
+            .unwrap_or_else(|payload| std::panic::resume_unwind(payload))
+    });
+    if let Some(e) = signal_error {
+        return Err(Interrupt::Signal(e));
+    }
+    let summary = result.map_err(failed)?;
+    let (_, all) = hdi::study::read_runs(&out.join(hdi::study::RUNS_CSV)).map_err(failed)?;
+    let mut notes = Vec::new();
+    let written = if all.len() == cfg.runs.len() {
+        outputs(
+            &all,
+            cfg.runs.len(),
+            Some(&cfg.design),
+            &cfg.params,
+            stem,
+            out,
+            &mut notes,
+        )
+        .map_err(failed)?
+    } else {
+        Vec::new()
+    };
+    drop(sink);
+    Ok(StudyRun {
+        design_runs: summary.design_runs,
+        shard_runs: summary.shard_runs,
+        skipped: summary.skipped,
+        ran: summary.ran,
+        ok: summary.ok,
+        failed: summary.failed,
+        written,
+        notes,
+    })
+}
+
+/// Writes the regression, the analysis and the plots of a complete study as a set, as
+/// `hdi study` does (each drawn in full before any is renamed into place; regression
+/// files of an earlier set that this one cannot replace are removed).
+fn outputs(
+    records: &[RunRecord],
+    design_runs: usize,
+    design: Option<&Design>,
+    base: &Params,
+    stem: &str,
+    out: &Path,
+    notes: &mut Vec<String>,
+) -> Result<Vec<PathBuf>, StudyError> {
+    let io = |path: &Path, source: std::io::Error| StudyError::Io {
+        path: path.to_owned(),
+        source,
+    };
+    let staging = tempfile::Builder::new()
+        .prefix(".hdi-outputs-")
+        .tempdir_in(out)
+        .map_err(|e| io(out, e))?;
+    let stage = |name: &str| staging.path().join(name);
+    let mut names: Vec<String> = Vec::new();
+    let seed = design.map_or(0, Design::seed);
+    match TableOne::fit(records, &Filter::default())
+        .and_then(|t| t.with_bootstrap(records, BOOTSTRAP_RESAMPLES, seed))
+    {
+        Ok(mut table) => {
+            table.design_runs = design_runs;
+            table.write_json(&stage("regression.json"))?;
+            table.write_markdown(&stage("regression.md"))?;
+            plot_coefficients(&stage("coefficients.svg"), &table)?;
+            names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
+            let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
+            if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
+                let analysis = Analysis::of(records, base, &Filter::default());
+                std::fs::write(stage("analysis.json"), analysis.to_json())
+                    .and_then(|()| std::fs::write(stage("analysis.md"), analysis.to_markdown()))
+                    .map_err(|e| io(&out.join("analysis.md"), e))?;
+                let z = Response::Z1max.name();
+                let samples = hdi::study::samples(records, z, &Filter::default());
+                let fit = &table.z1max;
+                plot_partial_residuals(
+                    &stage("residuals.svg"),
+                    &format!(
+                        "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
+                        fit.n
+                    ),
+                    &partial_residuals(fit, &samples),
+                )?;
+                names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
+            }
+        }
+        Err(e) => notes.push(format!("no regression: {e}")),
+    }
+    if let Some(Design::Grid { factor, by, .. }) = design {
+        for (response, suffix) in [
+            (Response::Z1max, ""),
+            (Response::ContactPressure, "_pressure"),
+        ] {
+            let name = format!("{stem}{suffix}.svg");
+            let what = match response {
+                Response::Z1max => "maximum bouncing height of pad 1",
+                Response::ContactPressure => "maximum contact pressure of pad 1",
+            };
+            let lines = by.map_or_else(String::new, |b| format!(", one line per {}", b.symbol()));
+            let partial = if records.len() < design_runs {
+                format!(" ({} of {} runs)", records.len(), design_runs)
+            } else {
+                String::new()
+            };
+            let title = format!(
+                "{stem}: {what} against {} ({}){lines}{partial}",
+                factor.description().to_lowercase(),
+                factor.symbol()
+            );
+            match plot_one_factor(
+                &stage(&name),
+                records,
+                &OneFactorPlot {
+                    x: *factor,
+                    by: *by,
+                    response,
+                    title,
+                },
+            ) {
+                Ok(()) => names.push(name),
+                Err(StudyError::Plot { message, .. }) => {
+                    notes.push(format!("no {name}: {message}"));
+                    let _ = std::fs::remove_file(out.join(&name));
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    let mut written = Vec::new();
+    for name in &names {
+        let target = out.join(name);
+        std::fs::rename(stage(name), &target).map_err(|e| io(&target, e))?;
+        written.push(target);
+    }
+    for name in REGRESSION_FILES {
+        if !names.iter().any(|n| n == name) {
+            let _ = std::fs::remove_file(out.join(name));
+        }
+    }
+    Ok(written)
+}
+
+/// The columns of a `runs.csv` (sorted by index): `index` (int64), `seed` (uint64),
+/// `fingerprint`, `status`, `error` (lists of str), the eight factors, the responses
+/// (NaN for a failed run) and `wall_time` (float64, SI), under the names of its header.
+#[pyfunction]
+pub fn read_runs<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
+    let (responses, records) = hdi::study::read_runs(&path).map_err(|e| study_err(&e))?;
+    let dict = PyDict::new(py);
+    let floats = |f: &dyn Fn(&RunRecord) -> f64| -> Vec<f64> { records.iter().map(f).collect() };
+    dict.set_item(
+        "index",
+        PyArray1::from_vec(py, records.iter().map(|r| r.index as i64).collect()),
+    )?;
+    dict.set_item(
+        "seed",
+        PyArray1::from_vec(py, records.iter().map(|r| r.seed).collect()),
+    )?;
+    dict.set_item(
+        "fingerprint",
+        PyList::new(py, records.iter().map(|r| r.fingerprint.to_string()))?,
+    )?;
+    for f in Factor::ALL {
+        dict.set_item(
+            f.name(),
+            PyArray1::from_vec(py, floats(&|r: &RunRecord| r.value(f))),
+        )?;
+    }
+    dict.set_item(
+        "status",
+        PyList::new(
+            py,
+            records
+                .iter()
+                .map(|r| if r.result.is_ok() { "ok" } else { "failed" }),
+        )?,
+    )?;
+    dict.set_item(
+        "error",
+        PyList::new(
+            py,
+            records
+                .iter()
+                .map(|r| r.result.as_ref().err().cloned().unwrap_or_default()),
+        )?,
+    )?;
+    for name in &responses {
+        dict.set_item(
+            name,
+            PyArray1::from_vec(py, floats(&|r: &RunRecord| r.output(name).unwrap_or(f64::NAN))),
+        )?;
+    }
+    dict.set_item(
+        "wall_time",
+        PyArray1::from_vec(py, floats(&|r: &RunRecord| r.wall_time)),
+    )?;
+    Ok(dict)
+}
