@@ -59,14 +59,34 @@ fn parse_path(key: &str) -> Option<Vec<Step>> {
     Some(path)
 }
 
-/// The parameters as a TOML table (unset optional keys absent).
+/// The parameters as a TOML table (unset optional keys absent; a seed above 2^63 − 1
+/// as 0: see [`big_seed`]).
 fn table_of(params: &Params) -> PyResult<toml::Table> {
-    toml::Table::try_from(params).map_err(|e| {
+    toml::Table::try_from(tomlable(params)).map_err(|e| {
         err(
             Kind::Config,
             format!("the parameters cannot be written as TOML: {e}"),
         )
     })
+}
+
+/// The key of the random surface's seed, a `u64`.
+const SEED: &str = "surface.seed";
+
+/// A seed that a config cannot hold: TOML integers stop at 2^63 − 1, and half of a
+/// study's run seeds (SplitMix64) lie above. Such a seed is kept aside while the rest
+/// of the set goes through the config reader, and given back after.
+fn big_seed(params: &Params) -> Option<u64> {
+    (params.surface.seed > i64::MAX as u64).then_some(params.surface.seed)
+}
+
+/// `params` with a seed that TOML cannot hold set to 0 (see [`big_seed`]).
+fn tomlable(params: &Params) -> Params {
+    let mut p = params.clone();
+    if big_seed(params).is_some() {
+        p.surface.seed = 0;
+    }
+    p
 }
 
 /// The key `section.name` of `hdi params`, if it exists.
@@ -216,10 +236,22 @@ fn from_py(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<Option<toml::Value>> {
 /// `params` with `items` (dotted key, Python value) laid over it, validated as a whole:
 /// the first bad key or value raises, and nothing is changed.
 fn apply(params: &Params, items: &[(String, Bound<'_, PyAny>)]) -> PyResult<Params> {
-    let mut base = params.clone();
+    let mut base = tomlable(params);
+    let mut seed = big_seed(params);
     let mut unset = Vec::new();
     let mut sets = Vec::new();
     for (key, obj) in items {
+        if key.trim() == SEED {
+            // A seed above 2^63 − 1 is set aside (see `big_seed`); a smaller one goes
+            // through the reader like any value.
+            seed = obj
+                .extract::<u64>()
+                .ok()
+                .filter(|&s| s > i64::MAX as u64);
+            if seed.is_some() {
+                continue;
+            }
+        }
         if key.trim().is_empty() || key.contains('=') {
             return Err(err(
                 Kind::UnknownKey,
@@ -263,7 +295,11 @@ fn apply(params: &Params, items: &[(String, Bound<'_, PyAny>)]) -> PyResult<Para
             .try_into::<Params>()
             .map_err(|e| err(Kind::Config, e.to_string()))?;
     }
-    load_over(&base, None, &sets, &[]).map_err(|e| config_err(&e, &sets))
+    let mut out = load_over(&base, None, &sets, &[]).map_err(|e| config_err(&e, &sets))?;
+    if let Some(s) = seed {
+        out.surface.seed = s;
+    }
+    Ok(out)
 }
 
 /// The (key, value) pairs of an optional mapping and keyword arguments, in order.
@@ -318,6 +354,9 @@ impl PyParams {
     /// The value of `key`: float, int, bool or str (a list of dicts for `slider.pads`);
     /// `None` for an optional key left unset.
     fn __getitem__(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        if key.trim() == SEED {
+            return Ok(self.inner.surface.seed.into_pyobject(py)?.into_any().unbind());
+        }
         match get_value(&self.inner, key)? {
             Some(v) => to_py(py, &v),
             None => Ok(py.None()),
@@ -384,13 +423,23 @@ impl PyParams {
                 .transpose()?;
             dict.set_item(k.dotted(), v)?;
         }
+        dict.set_item(SEED, self.inner.surface.seed)?;
         Ok(dict)
     }
 
     /// The parameters as the commented TOML config of `hdi params`, which
     /// `Params.from_toml` and `hdi simulate --config` read back to the same bits.
-    fn to_toml(&self) -> String {
-        config::params_toml(&self.inner)
+    fn to_toml(&self) -> PyResult<String> {
+        if let Some(seed) = big_seed(&self.inner) {
+            return Err(err(
+                Kind::Config,
+                format!(
+                    "{SEED} = {seed} cannot be written in a config: TOML integers stop at \
+                     2^63 - 1 (9223372036854775807)"
+                ),
+            ));
+        }
+        Ok(config::params_toml(&self.inner))
     }
 
     /// The keys whose values differ from the baseline's, as a dict.
@@ -401,7 +450,11 @@ impl PyParams {
         for k in config::keys() {
             let a = base.get(k.section).and_then(|s| s.get(k.name));
             let b = mine.get(k.section).and_then(|s| s.get(k.name));
-            if a != b {
+            if k.dotted() == SEED {
+                if self.inner.surface.seed != Params::paper_baseline().surface.seed {
+                    dict.set_item(SEED, self.inner.surface.seed)?;
+                }
+            } else if a != b {
                 dict.set_item(k.dotted(), b.map(|v| to_py(py, v)).transpose()?)?;
             }
         }

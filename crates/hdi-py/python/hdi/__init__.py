@@ -70,6 +70,25 @@ FACTORS: Tuple[str, ...] = (
 )
 
 
+#: The dotted key of each factor (the parameter a study's design sets).
+FACTOR_KEYS: Dict[str, str] = {
+    "rms": "surface.rms",
+    "velocity": "disk.velocity",
+    "lambda_star": "surface.lambda_star",
+    "damping_ratio": "contact.damping_ratio",
+    "mass": "slider.mass",
+    "load": "suspension.load",
+    "surface_energy": "lubricant.surface_energy",
+    "thickness": "lubricant.thickness",
+}
+
+
+def _params_of_json(value: Dict[str, Any]) -> Params:
+    p = Params()
+    p.__setstate__(json.dumps(value))
+    return p
+
+
 class Run:
     """One finished run.
 
@@ -114,9 +133,7 @@ class Run:
     def params(self) -> Params:
         """The parameters the run ran with (``summary["params"]``; for a run over an
         array, with its ``surface.dx``, ``dy``, ``nx`` and ``ny``)."""
-        p = Params()
-        p.__setstate__(json.dumps(self.summary["params"]))
-        return p
+        return _params_of_json(self.summary["params"])
 
     def __repr__(self) -> str:
         s = self.summary
@@ -269,6 +286,26 @@ class StudyResults:
     def __len__(self) -> int:
         return len(self.runs["index"])
 
+    @property
+    def params(self) -> Params:
+        """The parameters every run of the study starts from (``study.json``'s
+        ``base``: the config's model tables, the preset and the sets)."""
+        if self.manifest is None:
+            raise StudyError(f"{self.path} holds no study.json")
+        return _params_of_json(self.manifest["base"])
+
+    def run_params(self, index: int) -> Params:
+        """The full parameters of run ``index`` (its factors and its surface seed over
+        :attr:`params`): ``hdi.simulate(results.run_params(k))`` is run ``k`` again,
+        bit for bit, with its trajectory."""
+        rows = np.flatnonzero(self.runs["index"] == index)
+        if len(rows) == 0:
+            raise KeyError(f"no run {index} in {self.path}/runs.csv")
+        k = int(rows[0])
+        changes: Dict[str, Any] = {key: float(self.runs[f][k]) for f, key in FACTOR_KEYS.items()}
+        changes["surface.seed"] = int(self.runs["seed"][k])
+        return self.params.replace(changes)
+
 
 def _read_json(path: Path) -> Optional[Dict[str, Any]]:
     if not path.exists():
@@ -290,6 +327,8 @@ def read_study(out: Union[str, "os.PathLike[str]"]) -> StudyResults:
         A folder without ``runs.csv``.
     """
     path = Path(out)
+    if not (path / "runs.csv").is_file():
+        raise StudyError(f"{path} holds no runs.csv: not a study folder")
     runs: Dict[str, Any] = _native.read_runs(os.fspath(path / "runs.csv"))
     for name in ("fingerprint", "status", "error"):
         runs[name] = np.array(runs[name], dtype=str)
@@ -360,6 +399,7 @@ def study(
 
 __all__ = [
     "FACTORS",
+    "FACTOR_KEYS",
     "REGIMES",
     "ConfigError",
     "Disk",
