@@ -174,7 +174,8 @@ fn from_py(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<Option<toml::Value>> {
                 Kind::Config,
                 format!(
                     "{key}: {} is out of the range of a config integer (-2^63 to 2^63 - 1)",
-                    obj.str().map_or_else(|_| "the value".into(), |s| s.to_string())
+                    obj.str()
+                        .map_or_else(|_| "the value".into(), |s| s.to_string())
                 ),
             )
         })?)
@@ -244,10 +245,7 @@ fn apply(params: &Params, items: &[(String, Bound<'_, PyAny>)]) -> PyResult<Para
         if key.trim() == SEED {
             // A seed above 2^63 − 1 is set aside (see `big_seed`); a smaller one goes
             // through the reader like any value.
-            seed = obj
-                .extract::<u64>()
-                .ok()
-                .filter(|&s| s > i64::MAX as u64);
+            seed = obj.extract::<u64>().ok().filter(|&s| s > i64::MAX as u64);
             if seed.is_some() {
                 continue;
             }
@@ -355,7 +353,13 @@ impl PyParams {
     /// `None` for an optional key left unset.
     fn __getitem__(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
         if key.trim() == SEED {
-            return Ok(self.inner.surface.seed.into_pyobject(py)?.into_any().unbind());
+            return Ok(self
+                .inner
+                .surface
+                .seed
+                .into_pyobject(py)?
+                .into_any()
+                .unbind());
         }
         match get_value(&self.inner, key)? {
             Some(v) => to_py(py, &v),
@@ -483,7 +487,9 @@ impl PyParams {
     }
 
     fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        PyList::new(py, Self::keys())?.try_iter().map(Bound::into_any)
+        PyList::new(py, Self::keys())?
+            .try_iter()
+            .map(Bound::into_any)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

@@ -94,7 +94,10 @@ impl Observer for Watch<'_> {
 }
 
 /// Runs `sim` under `watch`: `Err(Stopped)` if the watch stopped it.
-pub fn run_watched(sim: &Simulation, watch: &mut Watch<'_>) -> Result<Result<Run, SliderError>, Stopped> {
+pub fn run_watched(
+    sim: &Simulation,
+    watch: &mut Watch<'_>,
+) -> Result<Result<Run, SliderError>, Stopped> {
     match catch_unwind(AssertUnwindSafe(|| sim.run_with(watch))) {
         Ok(result) => Ok(result),
         Err(payload) if payload.is::<Stopped>() => Err(Stopped),
@@ -126,11 +129,7 @@ struct Finished {
 }
 
 /// Builds the simulation (the disk of `params`, or `heights`) and runs it.
-fn run_native(
-    params: Params,
-    heights: Option<Heights>,
-    signals: bool,
-) -> Result<Finished, PyErr> {
+fn run_native(params: Params, heights: Option<Heights>, signals: bool) -> Result<Finished, PyErr> {
     let start = Instant::now();
     let kind = params.surface.kind;
     let sim = match heights {
@@ -215,7 +214,10 @@ fn columns<'py>(py: Python<'py>, traj: Trajectory) -> PyResult<Bound<'py, PyDict
 fn changes<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
     let c = &run.regime_changes;
     let dict = PyDict::new(py);
-    dict.set_item("t_s", PyArray1::from_vec(py, c.iter().map(|c| c.t).collect()))?;
+    dict.set_item(
+        "t_s",
+        PyArray1::from_vec(py, c.iter().map(|c| c.t).collect()),
+    )?;
     dict.set_item(
         "pad",
         PyArray1::from_vec(py, c.iter().map(|c| c.pad.number() as i64).collect()),

@@ -15,8 +15,8 @@ use hdi::slider::{Params, Simulation};
 use hdi::study::{
     Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
     RunRecord, RunResponse, RunSpec, Shard, Sink, StudyDir, StudyError, TableOne, factor_key,
-    paper_responses, partial_residuals, plot_coefficients, plot_one_factor,
-    plot_partial_residuals, run_params, slider_study,
+    paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
+    run_params, slider_study,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -285,7 +285,9 @@ pub fn study(
 ) -> PyResult<StudyRun> {
     let mut all_sets = match preset {
         "baseline" => Vec::new(),
-        "calibrated" => config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated()),
+        "calibrated" => {
+            config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
+        }
         other => {
             return Err(err(
                 Kind::Config,
@@ -559,7 +561,10 @@ pub fn read_runs<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyD
     for name in &responses {
         dict.set_item(
             name,
-            PyArray1::from_vec(py, floats(&|r: &RunRecord| r.output(name).unwrap_or(f64::NAN))),
+            PyArray1::from_vec(
+                py,
+                floats(&|r: &RunRecord| r.output(name).unwrap_or(f64::NAN)),
+            ),
         )?;
     }
     dict.set_item(

@@ -1,8 +1,8 @@
 //! `hdi.surface`: the disk of a parameter set as `hdi surface` writes it.
 
 use hdi::slider::{disk_grid, disk_stats};
-use numpy::{IntoPyArray, PyArray2};
 use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 
 use crate::errors::{Kind, err, slider_err};
