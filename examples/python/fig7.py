@@ -58,6 +58,7 @@ def main() -> None:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         from matplotlib.collections import LineCollection
+        from matplotlib.lines import Line2D
     except ImportError:
         print("matplotlib is not installed (pip install matplotlib): no figure drawn")
         return
@@ -72,7 +73,7 @@ def main() -> None:
         regime = tr["regime1"][window].astype(int)
         # Pad 1's gap above the disk, coloured by its regime.
         points = np.column_stack([t, gap])
-        segments = np.stack([points[:-1], points[1:]], axis=1)
+        segments = list(np.stack([points[:-1], points[1:]], axis=1))
         lines = LineCollection(segments, colors=[COLOURS[r] for r in regime[:-1]], linewidths=0.8)
         ax.add_collection(lines)
         ax.axhline(0.0, color="0.3", linewidth=0.6)
@@ -85,8 +86,8 @@ def main() -> None:
         ax.set_ylabel("gap of pad 1 [nm]")
         ax.set_title(f"λ* = {lam:g}: z1max = {z1:.2f} nm", fontsize=10, loc="left")
     axes[-1].set_xlabel("time [µs]")
-    handles = [plt.Line2D([], [], color=c, label=r) for c, r in zip(COLOURS, hdi.REGIMES)]
-    handles.append(plt.Line2D([], [], color="0.3", linestyle="--", label="film surface (h)"))
+    handles = [Line2D([], [], color=c, label=r) for c, r in zip(COLOURS, hdi.REGIMES)]
+    handles.append(Line2D([], [], color="0.3", linestyle="--", label="film surface (h)"))
     fig.legend(
         handles=handles, loc="upper left", bbox_to_anchor=(0.01, 0.965), ncol=5, fontsize=8, frameon=False
     )

@@ -24,10 +24,10 @@ pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a chi
 LATENCY = 0.5
 
 
-def interrupt(code: str, after: float, cwd: Path) -> tuple[float, str]:
-    """Runs ``code`` in a new interpreter; once it prints ``go``, waits ``after``
-    seconds and sends SIGINT. Returns the seconds until it printed ``interrupted
-    <time>`` and its output."""
+def interrupt(code: str, after: float, cwd: Path, ready=lambda: True) -> tuple[float, str]:
+    """Runs ``code`` in a new interpreter; once it prints ``go`` and ``ready()`` holds,
+    waits ``after`` seconds and sends SIGINT. Returns the seconds until it printed
+    ``interrupted <time>`` and its output."""
     proc = subprocess.Popen(
         [sys.executable, "-c", textwrap.dedent(code)],
         stdout=subprocess.PIPE,
@@ -38,6 +38,10 @@ def interrupt(code: str, after: float, cwd: Path) -> tuple[float, str]:
     assert proc.stdout is not None
     line = proc.stdout.readline()
     assert line.strip() == "go", line + proc.stdout.read()
+    deadline = time.monotonic() + 120
+    while not ready():
+        assert proc.poll() is None and time.monotonic() < deadline, "never ready"
+        time.sleep(0.02)
     time.sleep(after)
     sent = time.monotonic()
     proc.send_signal(signal.SIGINT)
@@ -49,11 +53,12 @@ def interrupt(code: str, after: float, cwd: Path) -> tuple[float, str]:
 
 
 def test_ctrl_c_stops_a_run(tmp_path) -> None:
-    # The paper's fixed steps over the baseline's 0.8 ms: several seconds of run.
+    # The paper's fixed steps over the baseline's 0.8 ms: several seconds of run; a
+    # slow disk (1 m/s) keeps its grid small, so that the run starts at once.
     latency, out = interrupt(
         """
         import sys, time, hdi
-        p = hdi.baseline()
+        p = hdi.Params({"disk.velocity": 1.0})
         print("go", flush=True)
         try:
             hdi.simulate(p)
@@ -97,8 +102,10 @@ def test_ctrl_c_stops_a_study_and_it_resumes(tmp_path, cli) -> None:
             sys.exit(3)
         print("finished", flush=True)
         """,
-        after=2.0,
+        after=0.3,
         cwd=tmp_path,
+        ready=lambda: (tmp_path / "out" / "runs.csv").exists()
+        and len((tmp_path / "out" / "runs.csv").read_text().splitlines()) >= 2,
     )
     assert latency < LATENCY, out
     done = hdi.read_study(tmp_path / "out")

@@ -5,15 +5,30 @@ from __future__ import annotations
 
 import os
 import pathlib
-from typing import Any, Dict, Iterator, List, Mapping, Optional, Tuple, Union
+from typing import Any, ClassVar, Dict, Iterator, List, Mapping, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "__version__",
+    "Params",
+    "StudyRun",
+    "baseline",
+    "calibrated",
+    "set_args",
+    "simulate",
+    "rust_wall_time",
+    "surface",
+    "study",
+    "read_runs",
+]
 
 __version__: str
 
 _Value = Union[float, int, bool, str, "os.PathLike[str]", List[Any], Dict[str, Any], None]
 
+@final
 class Params:
     """Every parameter of one run, in SI units (m, s, kg, N, Pa, J/m², rad), by the
     dotted keys of the command line: ``p["surface.rms"] = 1.5e-9``,
@@ -29,16 +44,16 @@ class Params:
     ``slider.inertia_pitch``). Equal sets compare equal; a set pickles.
     """
 
-    def __init__(self, mapping: Optional[Mapping[str, _Value]] = None, /, **kwargs: _Value) -> None: ...
+    def __new__(cls, mapping: Optional[Mapping[str, _Value]] = None, /, **kwargs: _Value) -> Params: ...
     @staticmethod
     def from_toml(path: Union[str, os.PathLike[str]], base: Optional[Params] = None) -> Params:
         """Reads a config file as ``hdi simulate --config`` does: its keys over
         ``base`` (the baseline by default). Errors name the file and line."""
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str, /) -> Any:
         """The value of ``key`` in SI units: float, int, bool or str; a list of
         ``{"x": ..., "y": ...}`` [m] for ``slider.pads``; ``None`` for an optional key
         left unset."""
-    def __setitem__(self, key: str, value: _Value) -> None:
+    def __setitem__(self, key: str, value: _Value, /) -> None:
         """Sets ``key`` to ``value`` (SI units); ``None`` unsets an optional key."""
     def set(self, mapping: Optional[Mapping[str, _Value]] = None, /, **kwargs: _Value) -> None:
         """Sets several keys at once, checked as a whole: on an error nothing changes
@@ -63,12 +78,14 @@ class Params:
     def copy(self) -> Params: ...
     def __copy__(self) -> Params: ...
     def __deepcopy__(self, memo: Any) -> Params: ...
-    def __contains__(self, key: str) -> bool: ...
+    def __contains__(self, key: str, /) -> bool: ...
     def __len__(self) -> int: ...
     def __iter__(self) -> Iterator[str]: ...
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    __hash__: ClassVar[None]  # type: ignore[assignment]
     def __setstate__(self, state: str) -> None: ...
 
+@final
 class StudyRun:
     """What a call of ``hdi.study`` did."""
 
