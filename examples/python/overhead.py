@@ -12,8 +12,11 @@ from Rust, and two Python threads against one.
   after one warm-up run, timed with ``Instant`` around the call.
 
 The two alternate, one pair after another, and each side's median is reported. Then,
-in one interpreter: one run alone against two runs on two threads (the wall time until
-both finished), medians again.
+in one interpreter, alternately: ``hdi._native.rust_wall_time(p)`` (the same work in
+Rust, timed there: the disk, the run, its report and JSON) against ``hdi.simulate(p)``,
+which isolates what the binding adds from the noise between processes. Last, one run
+alone against two runs on two threads (the wall time until both finished), from
+Python and from Rust (``rust_run N 2``), medians again.
 """
 
 from __future__ import annotations
@@ -47,6 +50,27 @@ def python_once() -> tuple[float, float]:
     ).stdout
     wall, inner, _ = out.split()
     return float(wall), float(inner)
+
+
+def in_process(repeats: int) -> tuple[list[float], list[float]]:
+    import hdi
+
+    p = hdi.Params({"solver.policy": "adaptive"})
+    hdi.simulate(p)
+    rust, python = [], []
+    for _ in range(repeats):
+        rust.append(hdi._native.rust_wall_time(p))
+        t = time.perf_counter()
+        hdi.simulate(p)
+        python.append(time.perf_counter() - t)
+    return rust, python
+
+
+def rust_threads(binary: Path, repeats: int, n: int) -> list[float]:
+    out = subprocess.run(
+        [str(binary), str(repeats + 1), str(n)], capture_output=True, text=True, check=True
+    ).stdout
+    return [float(line.split()[0]) for line in out.splitlines()[1:]]
 
 
 def threads(repeats: int) -> tuple[list[float], list[float]]:
@@ -94,10 +118,18 @@ def main() -> None:
     d = [w - i for w, i in zip(python, inner)]
     print(f"python wall - summary wall_time: median {1e3 * statistics.median(d):.1f} ms "
           "(after the run: its report, its JSON, the arrays, dropping the disk)")
+    rr, pp = in_process(args.repeats)
+    r, p = statistics.median(rr), statistics.median(pp)
+    pairs = statistics.median([b - a for a, b in zip(rr, pp)])
+    print(f"in one interpreter: rust_wall_time median {r:.4f} s, hdi.simulate median {p:.4f} s: "
+          f"{100 * (p - r) / r:+.2f} %; per pair {1e3 * pairs:+.2f} ms")
     one, two = threads(args.repeats)
     o, t = statistics.median(one), statistics.median(two)
-    print(f"one run alone          median {o:.4f} s")
-    print(f"two runs, two threads  median {t:.4f} s  = {t / o:.2f} x one run")
+    print(f"python: one run alone          median {o:.4f} s")
+    print(f"python: two runs, two threads  median {t:.4f} s  = {t / o:.2f} x one run")
+    o, t = (statistics.median(rust_threads(args.rust, args.repeats, n)) for n in (1, 2))
+    print(f"rust:   one run alone          median {o:.4f} s")
+    print(f"rust:   two runs, two threads  median {t:.4f} s  = {t / o:.2f} x one run")
     print(f"load average {os.getloadavg()[0]:.2f}")
 
 

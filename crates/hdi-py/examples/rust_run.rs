@@ -28,16 +28,21 @@ fn main() -> Result<(), hdi::Error> {
         .collect();
     for _ in 0..n {
         let start = Instant::now();
-        let runs = std::thread::scope(|s| {
-            let handles: Vec<_> = params
-                .iter()
-                .map(|p| s.spawn(move || hdi::run(p)))
-                .collect();
-            handles
-                .into_iter()
-                .map(|h| h.join().expect("a run panicked"))
-                .collect::<Result<Vec<_>, _>>()
-        })?;
+        // One run on this thread, as from Python; more on threads of their own.
+        let runs = if threads == 1 {
+            vec![hdi::run(&params[0])?]
+        } else {
+            std::thread::scope(|s| {
+                let handles: Vec<_> = params
+                    .iter()
+                    .map(|p| s.spawn(move || hdi::run(p)))
+                    .collect();
+                handles
+                    .into_iter()
+                    .map(|h| h.join().expect("a run panicked"))
+                    .collect::<Result<Vec<_>, _>>()
+            })?
+        };
         let wall = start.elapsed().as_secs_f64();
         println!("{wall} {:e}", runs[0].summary.z1max);
     }

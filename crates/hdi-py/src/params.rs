@@ -516,8 +516,15 @@ impl PyParams {
         )
     }
 
+    /// Unpickling: the parameters from their JSON (as `summary.json` holds them),
+    /// validated.
     fn __setstate__(&mut self, state: &str) -> PyResult<()> {
-        self.inner = serde_json::from_str(state).map_err(|e| err(Kind::Config, e.to_string()))?;
+        let inner: Params =
+            serde_json::from_str(state).map_err(|e| err(Kind::Config, e.to_string()))?;
+        inner
+            .validate()
+            .map_err(|e| err(Kind::Config, e.to_string()))?;
+        self.inner = inner;
         Ok(())
     }
 }
