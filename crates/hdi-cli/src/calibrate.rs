@@ -33,7 +33,7 @@ use hdi::study::{
     paper_responses, simulate_run, slider_study,
 };
 
-use crate::atomic::write_atomic;
+use crate::atomic::OutputSet;
 use crate::cli::{Preset, with_preset};
 use crate::error::CliError;
 
@@ -100,6 +100,7 @@ fn recentred(design: &Design, factor: Factor, centre: f64) -> Result<Design, Cli
     let Design::Lhs {
         seed,
         runs,
+        replicates,
         factors,
         ranges,
         sample_seed,
@@ -122,6 +123,7 @@ fn recentred(design: &Design, factor: Factor, centre: f64) -> Result<Design, Cli
     Ok(Design::Lhs {
         seed: *seed,
         runs: *runs,
+        replicates: *replicates,
         factors: factors.clone(),
         ranges,
         sample_seed: *sample_seed,
@@ -328,9 +330,11 @@ fn write_record(out: &Path, search: &Search, records: &[Record]) -> Result<(), C
         }
         let _ = writeln!(csv, ",{:.3}", r.wall_time);
     }
-    write_atomic(&out.join("search.csv"), |w| w.write_all(csv.as_bytes()))?;
     let json = serde_json::to_string_pretty(&(search, records)).unwrap_or_default();
-    write_atomic(&out.join("search.json"), |w| w.write_all(json.as_bytes()))
+    let mut set = OutputSet::new(out)?;
+    set.write("search.csv", |w| w.write_all(csv.as_bytes()))?;
+    set.write("search.json", |w| w.write_all(json.as_bytes()))?;
+    set.commit().map(|_| ())
 }
 
 /// `best.toml`: the best candidate as a study config: the config's `[design]` (its
@@ -369,7 +373,9 @@ fn write_best(
             .map_or_else(|| value.to_owned(), |v| config::format_value(&v));
         let _ = writeln!(s, "{name} = {shown}");
     }
-    write_atomic(&out.join("best.toml"), |w| w.write_all(s.as_bytes()))
+    let mut set = OutputSet::new(out)?;
+    set.write("best.toml", |w| w.write_all(s.as_bytes()))?;
+    set.commit().map(|_| ())
 }
 
 /// A design as the `[design]` table of a study config, in display units.
@@ -387,6 +393,7 @@ fn design_toml(design: &Design) -> String {
         Design::Lhs {
             seed,
             runs,
+            replicates,
             factors,
             ranges,
             sample_seed,
@@ -394,6 +401,9 @@ fn design_toml(design: &Design) -> String {
             shared_surface,
         } => {
             let _ = write!(s, "kind = \"lhs\"\nseed = {seed}\nruns = {runs}\n");
+            if *replicates > 1 {
+                let _ = writeln!(s, "replicates = {replicates}");
+            }
             let names: Vec<String> = factors.iter().map(|f| format!("\"{f}\"")).collect();
             let _ = writeln!(s, "factors = [{}]", names.join(", "));
             if !ranges.is_empty() {

@@ -16,6 +16,7 @@ use hdi::study::{
     simulate_run, slider_study,
 };
 
+use crate::atomic::OutputSet;
 use crate::cli::{Preset, with_preset};
 use crate::error::CliError;
 
@@ -208,6 +209,20 @@ pub fn load_skipping(path: &Path, sets: &[String], skip: &[&str]) -> Result<Stud
     if design.shared_surface() {
         hdi::study::share_surface(&mut params, &runs);
     }
+    // Every run's parameters are checked before any runs: a level the model cannot
+    // run (an rms of 1e300 m) is bad input, not a thousand failed runs.
+    for spec in &runs {
+        if let Err(e) = hdi::study::run_params(&params, spec).validate() {
+            return Err(CliError::Config(ConfigError::BadValue {
+                key: DESIGN_TABLE.to_owned(),
+                origin: Some(Origin::File {
+                    path: path.to_owned(),
+                    line: line_of_key(&text, DESIGN_TABLE, "kind").max(1),
+                }),
+                message: format!("run {} of the design: {e}", spec.index),
+            }));
+        }
+    }
     Ok(StudyConfig {
         design,
         runs,
@@ -235,48 +250,84 @@ fn stem(path: Option<&Path>) -> String {
         .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
 }
 
-/// The shard of `--shard`: `K/N`, or `slurm` for a job array's environment.
+/// The shard of `--shard`: `K/N`, or `slurm` for a job array's environment: task
+/// (ID − MIN)/STEP of COUNT, refused unless the array is whole (COUNT tasks from MIN to
+/// MAX by STEP), so that a resubmission of some tasks (`--array=3,7`) cannot take
+/// another shard than its own.
 fn shard_of(arg: &str) -> Result<Shard, CliError> {
     if arg != "slurm" {
         return arg.parse().map_err(CliError::Study);
     }
-    let var = |name: &str| -> Result<usize, CliError> {
-        let v = std::env::var(name).unwrap_or_default();
-        v.trim().parse().map_err(|_| {
-            CliError::Config(ConfigError::BadValue {
-                key: "--shard".into(),
-                origin: None,
-                message: format!(
-                    "`slurm` reads {name}, which is `{v}`: run it inside a Slurm job array \
-                     (sbatch --array), or give --shard K/N"
-                ),
-            })
+    let bad = |message: String| {
+        CliError::Config(ConfigError::BadValue {
+            key: "--shard slurm".into(),
+            origin: None,
+            message,
         })
     };
-    let (id, min, count) = (
-        var("SLURM_ARRAY_TASK_ID")?,
-        var("SLURM_ARRAY_TASK_MIN")?,
-        var("SLURM_ARRAY_TASK_COUNT")?,
-    );
-    Shard::new(id.saturating_sub(min), count).map_err(CliError::Study)
+    let var = |name: &str, default: Option<usize>| -> Result<usize, CliError> {
+        match std::env::var(name) {
+            Ok(v) => v.trim().parse().map_err(|_| {
+                bad(format!(
+                    "{name} is `{v}`, not a number: run inside a Slurm job array (sbatch \
+                     --array), or give --shard K/N"
+                ))
+            }),
+            Err(_) => default.ok_or_else(|| {
+                bad(format!(
+                    "{name} is not set: run inside a Slurm job array (sbatch --array), or \
+                     give --shard K/N"
+                ))
+            }),
+        }
+    };
+    let id = var("SLURM_ARRAY_TASK_ID", None)?;
+    let min = var("SLURM_ARRAY_TASK_MIN", None)?;
+    let max = var("SLURM_ARRAY_TASK_MAX", None)?;
+    let count = var("SLURM_ARRAY_TASK_COUNT", None)?;
+    let step = var("SLURM_ARRAY_TASK_STEP", Some(1))?.max(1);
+    let whole = max >= min && (max - min) % step == 0 && (max - min) / step + 1 == count;
+    if !whole || id < min || (id - min) % step != 0 {
+        return Err(bad(format!(
+            "the array (tasks {min} to {max} by {step}, {count} of them, this one {id}) is \
+             not a whole range, so its task numbers do not name shards: give --shard K/N \
+             (deploy/slurm/ passes it)"
+        )));
+    }
+    Shard::new((id - min) / step, count).map_err(CliError::Study)
 }
 
 /// The thread count: `--threads`, else `SLURM_CPUS_PER_TASK` when set, else the
-/// library's default (one per core).
+/// library's default (one per core); refused above [`hdi::study::max_threads`], naming
+/// where the count came from.
 fn threads_of(flag: Option<usize>) -> Result<Option<usize>, CliError> {
-    if flag.is_some() {
-        return Ok(flag);
+    let (n, from) = match (flag, std::env::var("SLURM_CPUS_PER_TASK")) {
+        (Some(n), _) => (n, "--threads".to_owned()),
+        (None, Ok(v)) if !v.trim().is_empty() => {
+            let n = v.trim().parse().map_err(|_| {
+                CliError::Config(ConfigError::BadValue {
+                    key: "SLURM_CPUS_PER_TASK".into(),
+                    origin: None,
+                    message: format!("`{v}` is not a thread count; give --threads N"),
+                })
+            })?;
+            (n, format!("SLURM_CPUS_PER_TASK={v}"))
+        }
+        _ => return Ok(None),
+    };
+    let max = hdi::study::max_threads();
+    if n == 0 || n > max {
+        return Err(CliError::Config(ConfigError::BadValue {
+            key: from,
+            origin: None,
+            message: format!(
+                "{n} threads is out of range: 1 to {max} ({} per core of this machine's {})",
+                hdi::study::MAX_THREADS_PER_CORE,
+                max / hdi::study::MAX_THREADS_PER_CORE
+            ),
+        }));
     }
-    match std::env::var("SLURM_CPUS_PER_TASK") {
-        Ok(v) if !v.trim().is_empty() => v.trim().parse().map(Some).map_err(|_| {
-            CliError::Config(ConfigError::BadValue {
-                key: "SLURM_CPUS_PER_TASK".into(),
-                origin: None,
-                message: format!("`{v}` is not a thread count; give --threads N"),
-            })
-        }),
-        _ => Ok(None),
-    }
+    Ok(Some(n))
 }
 
 /// What `hdi study` did.
@@ -453,15 +504,9 @@ fn outputs(
     stem: &str,
     out: &Path,
 ) -> Result<Vec<PathBuf>, CliError> {
-    let staging = tempfile::Builder::new()
-        .prefix(".hdi-outputs-")
-        .tempdir_in(out)
-        .map_err(|source| CliError::OutDir {
-            path: out.to_owned(),
-            source,
-        })?;
-    let stage = |name: &str| staging.path().join(name);
+    let mut set = OutputSet::new(out)?;
     let mut names: Vec<String> = Vec::new();
+    let mut stale: Vec<String> = Vec::new();
     // A one-factor design holds six factors constant: the regression drops them and
     // says so; a design with fewer usable runs than unknowns has no regression.
     let seed = design.map_or(0, Design::seed);
@@ -470,35 +515,36 @@ fn outputs(
     {
         Ok(mut table) => {
             table.design_runs = design_runs;
-            table
-                .write_json(&stage("regression.json"))
-                .map_err(CliError::Study)?;
-            table
-                .write_markdown(&stage("regression.md"))
-                .map_err(CliError::Study)?;
-            plot_coefficients(&stage("coefficients.svg"), &table).map_err(CliError::Study)?;
+            set.write("regression.json", |w| {
+                w.write_all(table.to_json().as_bytes())
+            })?;
+            set.write("regression.md", |w| {
+                w.write_all(table.to_markdown().as_bytes())
+            })?;
+            set.write_path("coefficients.svg", |p| {
+                plot_coefficients(p, &table).map_err(CliError::Study)
+            })?;
             names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
             let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
             if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
                 let analysis = Analysis::of(records, base, &Filter::default());
-                std::fs::write(stage("analysis.json"), analysis.to_json())
-                    .and_then(|()| std::fs::write(stage("analysis.md"), analysis.to_markdown()))
-                    .map_err(|source| CliError::Write {
-                        path: out.join("analysis.md"),
-                        source,
-                    })?;
+                set.write("analysis.json", |w| {
+                    w.write_all(analysis.to_json().as_bytes())
+                })?;
+                set.write("analysis.md", |w| {
+                    w.write_all(analysis.to_markdown().as_bytes())
+                })?;
                 let z = Response::Z1max.name();
                 let samples = hdi::study::samples(records, z, &Filter::default());
                 let fit = &table.z1max;
-                plot_partial_residuals(
-                    &stage("residuals.svg"),
-                    &format!(
-                        "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
-                        fit.n
-                    ),
-                    &partial_residuals(fit, &samples),
-                )
-                .map_err(CliError::Study)?;
+                let title = format!(
+                    "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
+                    fit.n
+                );
+                set.write_path("residuals.svg", |p| {
+                    plot_partial_residuals(p, &title, &partial_residuals(fit, &samples))
+                        .map_err(CliError::Study)
+                })?;
                 names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
             }
         }
@@ -525,41 +571,44 @@ fn outputs(
                 factor.description().to_lowercase(),
                 factor.symbol()
             );
-            match plot_one_factor(
-                &stage(&name),
-                records,
-                &OneFactorPlot {
-                    x: *factor,
-                    by: *by,
-                    response,
-                    title,
-                },
-            ) {
-                Ok(()) => names.push(name),
-                // Every run failed: nothing to draw, and no stale figure either.
+            let spec = OneFactorPlot {
+                x: *factor,
+                by: *by,
+                response,
+                title,
+            };
+            let mut skipped = None;
+            set.write_path(&name, |p| match plot_one_factor(p, records, &spec) {
+                // Every run failed: nothing to draw; an empty file stands in, removed below.
                 Err(StudyError::Plot { message, .. }) => {
-                    eprintln!("note: no {name}: {message}");
-                    let _ = std::fs::remove_file(out.join(&name));
+                    skipped = Some(message);
+                    std::fs::write(p, b"").map_err(|source| CliError::Write {
+                        path: p.to_owned(),
+                        source,
+                    })
                 }
-                Err(e) => return Err(CliError::Study(e)),
+                other => other.map_err(CliError::Study),
+            })?;
+            match skipped {
+                None => names.push(name),
+                Some(message) => {
+                    eprintln!("note: no {name}: {message}");
+                    stale.push(name);
+                }
             }
         }
     }
     // Everything is drawn: now move the set into place, and drop what it replaces
-    // without a new version.
-    let mut written = Vec::new();
-    for name in &names {
-        let target = out.join(name);
-        std::fs::rename(stage(name), &target).map_err(|source| CliError::Write {
-            path: target.clone(),
-            source,
-        })?;
-        written.push(target);
-    }
-    for name in REGRESSION_FILES {
-        if !names.iter().any(|n| n == name) {
-            let _ = std::fs::remove_file(out.join(name));
+    // without a new version (and the stand-ins of figures that could not be drawn).
+    set.commit()?;
+    for name in REGRESSION_FILES
+        .iter()
+        .map(|s| (*s).to_owned())
+        .chain(stale)
+    {
+        if !names.contains(&name) {
+            let _ = std::fs::remove_file(out.join(&name));
         }
     }
-    Ok(written)
+    Ok(names.iter().map(|n| out.join(n)).collect())
 }
