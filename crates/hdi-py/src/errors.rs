@@ -13,7 +13,7 @@
 //! | a study's other failures (I/O, plots) | `hdi.StudyError` (a `RuntimeError`) |
 
 use hdi::config::ConfigError;
-use hdi::slider::{SliderError, SurfaceKind};
+use hdi::slider::{MAX_ECHO, SliderError, cut};
 use hdi::study::StudyError;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -37,7 +37,7 @@ static CLASSES: PyOnceLock<[Py<PyType>; 4]> = PyOnceLock::new();
 
 /// A new exception of `kind` with `message`.
 pub fn err(kind: Kind, message: impl Into<String>) -> PyErr {
-    let message = message.into();
+    let message = one_line(&message.into());
     Python::attach(|py| {
         let classes = CLASSES.get_or_try_init(py, || -> PyResult<[Py<PyType>; 4]> {
             let m = py.import("hdi._errors")?;
@@ -56,6 +56,35 @@ pub fn err(kind: Kind, message: impl Into<String>) -> PyErr {
             Err(e) => PyRuntimeError::new_err(format!("{message} (and hdi._errors: {e})")),
         }
     })
+}
+
+/// The longest message \[characters\], as the command line's.
+const MAX_MESSAGE: usize = 2000;
+
+/// A message on one line, as the command line prints it (`one_line` of
+/// `crates/hdi-cli/src/error.rs`, binary-internal, hence restated: keep the two in
+/// step): line breaks and other control characters escaped, every word longer than a
+/// value may be echoed cut ([`cut`]), and the whole cut in its middle past
+/// [`MAX_MESSAGE`] characters.
+pub fn one_line(message: &str) -> String {
+    let words: Vec<String> = message
+        .split(' ')
+        .map(|w| {
+            if w.chars().count() > MAX_ECHO || w.contains(char::is_control) {
+                cut(w)
+            } else {
+                w.to_owned()
+            }
+        })
+        .collect();
+    let line = words.join(" ");
+    let n = line.chars().count();
+    if n <= MAX_MESSAGE {
+        return line;
+    }
+    let head: String = line.chars().take(MAX_MESSAGE / 2).collect();
+    let tail: String = line.chars().skip(n - MAX_MESSAGE / 2).collect();
+    format!("{head} … ({n} characters) … {tail}")
 }
 
 /// The message of a config error, without the `--set KEY=VALUE: ` that the command
@@ -80,19 +109,17 @@ pub fn config_err(e: &ConfigError, sets: &[String]) -> PyErr {
     err(kind, config_message(e, sets))
 }
 
-/// An error of building or running a simulation: the command line's bad input (exit 2:
-/// parameters the model refuses, a height file that cannot be read, a grid too large)
-/// is a `ConfigError`, a failure of the run (exit 1) a `RunError`.
-pub fn slider_err(kind: SurfaceKind, e: &SliderError) -> PyErr {
-    let bad_input = matches!(
-        e,
-        SliderError::InvalidParameter { .. }
-            | SliderError::MissingField { .. }
-            | SliderError::Geometry { .. }
-            | SliderError::GridTooLarge { .. }
-    ) || (matches!(e, SliderError::Surface(_)) && kind == SurfaceKind::File);
+/// An error of building or running a simulation: the command line's bad input (exit 2,
+/// [`SliderError::is_input`]: a parameter the model refuses, a height file or grid
+/// that cannot be used, a budget) is a `ConfigError`, a failure of the run on valid
+/// input (exit 1) a `RunError`.
+pub fn slider_err(e: &SliderError) -> PyErr {
     err(
-        if bad_input { Kind::Config } else { Kind::Run },
+        if e.is_input() {
+            Kind::Config
+        } else {
+            Kind::Run
+        },
         e.to_string(),
     )
 }
@@ -112,6 +139,7 @@ pub fn study_err(e: &StudyError) -> PyErr {
             | StudyError::Manifest { .. }
             | StudyError::Incomplete { .. }
             | StudyError::TooLarge { .. }
+            | StudyError::Threads { .. }
     );
     err(
         if bad_input { Kind::Config } else { Kind::Study },

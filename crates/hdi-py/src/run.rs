@@ -8,17 +8,14 @@
 //! (set by a study that was interrupted), and, on Python's main thread (the one thread
 //! where Python runs its signal handlers), every [`SIGNAL_PERIOD`] of wall time,
 //! Python's pending signals (`Python::attach(|py| py.check_signals())`, which raises
-//! `KeyboardInterrupt` after a Ctrl-C).
-//!
-//! The run loop of hdi-slider has no way to stop early: its [`Observer`] only watches.
-//! Until it has one, [`stop_run`] unwinds out of the observer with
-//! [`std::panic::resume_unwind`] (which calls no panic hook: nothing is printed), and
-//! [`run_watched`] catches exactly that payload at the run's boundary; the run's state
-//! is dropped on the way, as at any early return. When `Observer::on_step` returns
-//! `ControlFlow<()>` (or the loop takes a stop flag), [`stop_run`] becomes
-//! `return ControlFlow::Break(())` and [`run_watched`] a match on the run's result.
+//! `KeyboardInterrupt` after a Ctrl-C). [`Watch`] does this as the run's [`Observer`]:
+//! to stop, its `on_step` returns [`ControlFlow::Break`], and the run loop of
+//! hdi-slider ends at that step with [`SliderError::Stopped`], dropping the run's
+//! state as at any early return. [`run_watched`] turns that error into [`Stopped`],
+//! and the caller raises the watch's exception (the `KeyboardInterrupt`), or, for a
+//! stop it did not cause, records the run as interrupted.
 
-use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
+use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -40,13 +37,8 @@ pub const CHECK_EVERY: u32 = 256;
 /// Wall time between two looks at Python's signals.
 pub const SIGNAL_PERIOD: Duration = Duration::from_millis(50);
 
-/// The payload that [`stop_run`] unwinds with.
+/// A run that its [`Watch`] stopped.
 pub struct Stopped;
-
-/// Stops the run in progress (see the module's docs).
-fn stop_run() -> ! {
-    resume_unwind(Box::new(Stopped))
-}
 
 /// Watches a run for a reason to stop it: a flag, and Python's signals.
 pub struct Watch<'a> {
@@ -74,22 +66,29 @@ impl<'a> Watch<'a> {
 
 impl Observer for Watch<'_> {
     #[inline]
-    fn on_step(&mut self, _t0: f64, _t1: f64, _y: &State, _regimes: &[Regime; 3]) {
+    fn on_step(
+        &mut self,
+        _t0: f64,
+        _t1: f64,
+        _y: &State,
+        _regimes: &[Regime; 3],
+    ) -> ControlFlow<()> {
         self.steps = self.steps.wrapping_add(1);
         if !self.steps.is_multiple_of(CHECK_EVERY) {
-            return;
+            return ControlFlow::Continue(());
         }
         if self.stop.load(Ordering::Relaxed) {
-            stop_run();
+            return ControlFlow::Break(());
         }
         if self.signals && self.last.elapsed() >= SIGNAL_PERIOD {
             self.last = Instant::now();
             if let Err(e) = Python::attach(|py| py.check_signals()) {
                 self.error = Some(e);
                 self.stop.store(true, Ordering::Relaxed);
-                stop_run();
+                return ControlFlow::Break(());
             }
         }
+        ControlFlow::Continue(())
     }
 }
 
@@ -98,10 +97,9 @@ pub fn run_watched(
     sim: &Simulation,
     watch: &mut Watch<'_>,
 ) -> Result<Result<Run, SliderError>, Stopped> {
-    match catch_unwind(AssertUnwindSafe(|| sim.run_with(watch))) {
-        Ok(result) => Ok(result),
-        Err(payload) if payload.is::<Stopped>() => Err(Stopped),
-        Err(payload) => resume_unwind(payload),
+    match sim.run_with(watch) {
+        Err(SliderError::Stopped { .. }) => Err(Stopped),
+        result => Ok(result),
     }
 }
 
@@ -131,7 +129,6 @@ struct Finished {
 /// Builds the simulation (the disk of `params`, or `heights`) and runs it.
 fn run_native(params: Params, heights: Option<Heights>, signals: bool) -> Result<Finished, PyErr> {
     let start = Instant::now();
-    let kind = params.surface.kind;
     let sim = match heights {
         None => Simulation::new(params),
         Some(h) => {
@@ -141,11 +138,11 @@ fn run_native(params: Params, heights: Option<Heights>, signals: bool) -> Result
             Simulation::with_disk(params, Disk::Grid(surface))
         }
     }
-    .map_err(|e| slider_err(kind, &e))?;
+    .map_err(|e| slider_err(&e))?;
     let stop = AtomicBool::new(false);
     let mut watch = Watch::new(&stop, signals);
     let run = match run_watched(&sim, &mut watch) {
-        Ok(result) => result.map_err(|e| slider_err(kind, &e))?,
+        Ok(result) => result.map_err(|e| slider_err(&e))?,
         Err(Stopped) => {
             return Err(watch
                 .error

@@ -19,7 +19,7 @@ pub fn surface<'py>(
     let p = params.inner.clone();
     drop(params);
     let (heights, stats) = py.detach(move || -> PyResult<_> {
-        let (grid, note) = disk_grid(&p).map_err(|e| slider_err(p.surface.kind, &e))?;
+        let (grid, note) = disk_grid(&p).map_err(|e| slider_err(&e))?;
         let stats = disk_stats(&p, &grid, note);
         let stats = serde_json::to_string(&stats).map_err(|e| err(Kind::Run, e.to_string()))?;
         // One copy: hdi_surface::Surface lends its heights, it does not give them up.
