@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 
 use hdi::slider::{
     Disk, Observer, Params, Regime, Run, RunReport, Simulation, SliderError, State, Trajectory,
-    regime_index,
+    available_memory, regime_index, run_memory,
 };
 use hdi::surface::Surface;
 use numpy::{PyArray1, PyReadonlyArray2};
@@ -126,8 +126,20 @@ struct Finished {
     run: Run,
 }
 
-/// Builds the simulation (the disk of `params`, or `heights`) and runs it.
+/// What to change when a run does not fit in memory (the command line's hint, less its
+/// `--max-memory`).
+const MEMORY_HINT: &str = "shorten solver.duration or lower disk.velocity (the disk grid), \
+    give a smaller surface.nx and surface.ny, or raise solver.output_interval (the trajectory)";
+
+/// Builds the simulation (the disk of `params`, or `heights`) and runs it, after
+/// checking its memory against the machine's available memory, as `hdi simulate` does.
 fn run_native(params: Params, heights: Option<Heights>, signals: bool) -> Result<Finished, PyErr> {
+    run_memory(&params)
+        .and_then(|m| {
+            let budget = available_memory();
+            m.check(budget.bytes, budget.source, MEMORY_HINT)
+        })
+        .map_err(|e| slider_err(&e))?;
     let start = Instant::now();
     let sim = match heights {
         None => Simulation::new(params),

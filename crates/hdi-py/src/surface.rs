@@ -1,6 +1,6 @@
 //! `hdi.surface`: the disk of a parameter set as `hdi surface` writes it.
 
-use hdi::slider::{disk_grid, disk_stats};
+use hdi::slider::{available_memory, disk_grid, disk_stats, surface_memory};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
@@ -8,9 +8,15 @@ use pyo3::prelude::*;
 use crate::errors::{Kind, err, slider_err};
 use crate::params::PyParams;
 
+/// What to change when a surface does not fit in memory (the command line's hint, less
+/// its `--max-memory`).
+const MEMORY_HINT: &str = "give a smaller surface.nx and surface.ny, or shorten \
+    solver.duration or lower disk.velocity (which size the grid)";
+
 /// The disk grid of `params` (the run's own grid, or an analytic kind sampled at the
 /// nodes of one): heights \[m\] of shape (n_y, n_x), the same bits as `surface.npy`, and
-/// the text of `surface_stats.json`.
+/// the text of `surface_stats.json`. The grid's memory is checked first against the
+/// machine's available memory, as `hdi surface` does.
 #[pyfunction]
 pub fn surface<'py>(
     py: Python<'py>,
@@ -19,6 +25,12 @@ pub fn surface<'py>(
     let p = params.inner.clone();
     drop(params);
     let (heights, stats) = py.detach(move || -> PyResult<_> {
+        surface_memory(&p)
+            .and_then(|m| {
+                let budget = available_memory();
+                m.check(budget.bytes, budget.source, MEMORY_HINT)
+            })
+            .map_err(|e| slider_err(&e))?;
         let (grid, note) = disk_grid(&p).map_err(|e| slider_err(&e))?;
         let stats = disk_stats(&p, &grid, note);
         let stats = serde_json::to_string(&stats).map_err(|e| err(Kind::Run, e.to_string()))?;
