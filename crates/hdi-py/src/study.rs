@@ -121,6 +121,20 @@ fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, Failure> {
     if design.shared_surface() {
         hdi::study::share_surface(&mut params, &runs);
     }
+    // Every run's parameters are checked before any runs: a level the model cannot
+    // run (an rms of 1e300 m) is bad input, not a thousand failed runs.
+    for spec in &runs {
+        if let Err(e) = run_params(&params, spec).validate() {
+            return Err(Failure::Config(ConfigError::BadValue {
+                key: DESIGN_TABLE.to_owned(),
+                origin: Some(Origin::File {
+                    path: path.to_owned(),
+                    line: line_of_key(&text, DESIGN_TABLE, "kind").max(1),
+                }),
+                message: format!("run {} of the design: {e}", spec.index),
+            }));
+        }
+    }
     Ok(StudyConfig {
         design,
         runs,
@@ -142,48 +156,83 @@ fn line_of_key(text: &str, section: &str, name: &str) -> usize {
     1
 }
 
-/// The shard: `K/N`, or `slurm` for a job array's environment.
+/// The shard: `K/N`, or `slurm` for a job array's environment: task (ID − MIN)/STEP of
+/// COUNT, refused unless the array is whole (COUNT tasks from MIN to MAX by STEP), so
+/// that a resubmission of some tasks (`--array=3,7`) cannot take another shard than its
+/// own.
 fn shard_of(arg: &str) -> Result<Shard, Failure> {
     if arg != "slurm" {
         return arg.parse().map_err(Failure::Study);
     }
-    let var = |name: &str| -> Result<usize, Failure> {
-        let v = std::env::var(name).unwrap_or_default();
-        v.trim().parse().map_err(|_| {
-            Failure::Config(ConfigError::BadValue {
-                key: "shard".into(),
-                origin: None,
-                message: format!(
-                    "`slurm` reads {name}, which is `{v}`: run it inside a Slurm job array \
-                     (sbatch --array), or give shard=\"K/N\""
-                ),
-            })
+    let bad = |message: String| {
+        Failure::Config(ConfigError::BadValue {
+            key: "shard slurm".into(),
+            origin: None,
+            message,
         })
     };
-    let (id, min, count) = (
-        var("SLURM_ARRAY_TASK_ID")?,
-        var("SLURM_ARRAY_TASK_MIN")?,
-        var("SLURM_ARRAY_TASK_COUNT")?,
-    );
-    Shard::new(id.saturating_sub(min), count).map_err(Failure::Study)
+    let var = |name: &str, default: Option<usize>| -> Result<usize, Failure> {
+        match std::env::var(name) {
+            Ok(v) => v.trim().parse().map_err(|_| {
+                bad(format!(
+                    "{name} is `{v}`, not a number: run inside a Slurm job array (sbatch \
+                     --array), or give shard=\"K/N\""
+                ))
+            }),
+            Err(_) => default.ok_or_else(|| {
+                bad(format!(
+                    "{name} is not set: run inside a Slurm job array (sbatch --array), or \
+                     give shard=\"K/N\""
+                ))
+            }),
+        }
+    };
+    let id = var("SLURM_ARRAY_TASK_ID", None)?;
+    let min = var("SLURM_ARRAY_TASK_MIN", None)?;
+    let max = var("SLURM_ARRAY_TASK_MAX", None)?;
+    let count = var("SLURM_ARRAY_TASK_COUNT", None)?;
+    let step = var("SLURM_ARRAY_TASK_STEP", Some(1))?.max(1);
+    let whole = max >= min && (max - min) % step == 0 && (max - min) / step + 1 == count;
+    if !whole || id < min || (id - min) % step != 0 {
+        return Err(bad(format!(
+            "the array (tasks {min} to {max} by {step}, {count} of them, this one {id}) is \
+             not a whole range, so its task numbers do not name shards: give shard=\"K/N\""
+        )));
+    }
+    Shard::new((id - min) / step, count).map_err(Failure::Study)
 }
 
 /// The thread count: `threads`, else `SLURM_CPUS_PER_TASK` when set, else the
-/// library's default (one per core).
+/// library's default (one per core); refused above [`hdi::study::max_threads`], naming
+/// where the count came from.
 fn threads_of(flag: Option<usize>) -> Result<Option<usize>, Failure> {
-    if flag.is_some() {
-        return Ok(flag);
+    let (n, from) = match (flag, std::env::var("SLURM_CPUS_PER_TASK")) {
+        (Some(n), _) => (n, "threads".to_owned()),
+        (None, Ok(v)) if !v.trim().is_empty() => {
+            let n = v.trim().parse().map_err(|_| {
+                Failure::Config(ConfigError::BadValue {
+                    key: "SLURM_CPUS_PER_TASK".into(),
+                    origin: None,
+                    message: format!("`{v}` is not a thread count; give threads=N"),
+                })
+            })?;
+            (n, format!("SLURM_CPUS_PER_TASK={v}"))
+        }
+        _ => return Ok(None),
+    };
+    let max = hdi::study::max_threads();
+    if n == 0 || n > max {
+        return Err(Failure::Config(ConfigError::BadValue {
+            key: from,
+            origin: None,
+            message: format!(
+                "{n} threads is out of range: 1 to {max} ({} per core of this machine's {})",
+                hdi::study::MAX_THREADS_PER_CORE,
+                max / hdi::study::MAX_THREADS_PER_CORE
+            ),
+        }));
     }
-    match std::env::var("SLURM_CPUS_PER_TASK") {
-        Ok(v) if !v.trim().is_empty() => v.trim().parse().map(Some).map_err(|_| {
-            Failure::Config(ConfigError::BadValue {
-                key: "SLURM_CPUS_PER_TASK".into(),
-                origin: None,
-                message: format!("`{v}` is not a thread count; give threads=N"),
-            })
-        }),
-        _ => Ok(None),
-    }
+    Ok(Some(n))
 }
 
 /// A study folder that takes no failed run once the study is being stopped: the runs

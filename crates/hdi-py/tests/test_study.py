@@ -110,3 +110,17 @@ def test_bad_input_is_refused_as_the_command_line_refuses_it(tmp_path, cli, conf
         hdi.study(config, tmp_path / "b", preset="fast")
     with pytest.raises(hdi.StudyError):
         hdi.read_study(tmp_path / "nothing")
+
+
+def test_a_design_level_the_model_refuses_is_bad_input_before_any_run(tmp_path, cli, config) -> None:
+    # rms = 1e300 nm is far too rough for the model: refused up front, with the
+    # command line's message, and no folder of failed runs is made.
+    text = config.read_text().replace("by_levels = [1, 2]", "by_levels = [1, 1e300]")
+    config.write_text(text)
+    with pytest.raises(hdi.ConfigError, match="of the design: surface.rms") as e:
+        hdi.study(config, tmp_path / "py")
+    r = cli("study", "--config", config, "--out", tmp_path / "cli", "--quiet", check=False)
+    assert r.returncode == 2 and r.stderr == f"error: {e.value}\n"
+    assert not (tmp_path / "py").exists()
+    with pytest.raises(hdi.ConfigError, match="threads is out of range"):
+        hdi.study(config, tmp_path / "py", threads=0)
