@@ -41,7 +41,7 @@ def test_values_read_and_write_back_to_the_same_bits() -> None:
         ("surface.rms", 1.5e-9),
         ("disk.velocity", 0.1 + 0.2),
         ("surface.dx", 2.000000000000001e-6),
-        ("slider.mass", 5e-324),
+        ("contact.friction", 5e-324),  # the smallest subnormal
     ]:
         p[key] = value
         got = p[key]
