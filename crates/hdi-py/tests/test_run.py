@@ -100,21 +100,29 @@ def test_a_numpy_sinusoid_is_the_built_in_sinusoid_to_round_off(short) -> None:
     ny, nx = disk.heights.shape
     x = np.arange(nx) * disk.dx
     wave = p["surface.amplitude"] * np.sin(2 * np.pi / p["surface.wavelength"] * x)
-    heights = np.broadcast_to(wave, (ny, nx))
+    heights = np.broadcast_to(wave, (ny, nx))  # not contiguous: copied once, in Rust
+    # NumPy's sin and Rust's may round differently (each is within an ulp, and NumPy
+    # may take a SIMD sin): allow a few ulp of the amplitude (one is 4e-25 m). Here, on
+    # glibc, they are the same bits.
     np.testing.assert_allclose(heights, disk.heights, rtol=0, atol=1e-15 * 2e-9)
     ours = hdi.simulate(p, surface=heights, dx=disk.dx, dy=disk.dy)
     grid = hdi.simulate(p, surface=disk)
-    # Heights equal to round-off give the run equal to round-off.
-    assert ours.z1max == pytest.approx(grid.z1max, rel=1e-9, abs=1e-20)
+    # Heights one ulp apart at random nodes (np.nextafter either way) moved z1max by
+    # at most 3e-13 of itself and these columns by 2e-12 of their largest value
+    # (measured, three draws): the tolerances are some 300 times that, and a run over
+    # other heights (an error of a wave's phase or amplitude) is far outside them.
+    assert ours.z1max == pytest.approx(grid.z1max, rel=1e-10)
     for name in ("gap1_m", "z_m", "fz1_N"):
+        scale = np.abs(grid.trajectory[name]).max()
         np.testing.assert_allclose(
-            ours.trajectory[name], grid.trajectory[name], rtol=1e-7, atol=1e-7 * np.abs(grid.trajectory[name]).max()
+            ours.trajectory[name], grid.trajectory[name], rtol=0, atol=1e-9 * scale, err_msg=name
         )
     # The analytic sinusoid (what a run of kind sinusoidal samples) differs from its
     # bicubic interpolation on 50 nodes a wave by some 1e-4 of the amplitude: the runs
-    # differ by less (3e-6 of z1max measured).
+    # differ by less (3.4e-6 of z1max measured).
     analytic = hdi.simulate(p)
     assert ours.z1max == pytest.approx(analytic.z1max, rel=1e-4)
+    assert ours.z1max != analytic.z1max  # a grid run, not the analytic one
 
 
 def test_bad_arrays_are_refused() -> None:
