@@ -1,135 +1,154 @@
 """What calling hdi from Python costs: the adaptive baseline run (σ = 1 nm, λ* = 10,
-0.8 ms simulated; about 0.3 s, most of it building the disk) timed from Python and
-from Rust, and two Python threads against one.
+0.8 ms simulated, the disk built included; a fraction of a second) timed from Python
+and from Rust, and two runs on two Python threads against one run.
 
     cargo build --release --manifest-path crates/hdi-py/Cargo.toml --example rust_run
-    python examples/python/overhead.py [--repeats 7]
+    python examples/python/overhead.py [--repeats 11]
 
-- Python: ``hdi.simulate(p)`` in a fresh interpreter, after one warm-up run, timed
-  with ``time.perf_counter`` around the call (the summary's JSON, the trajectory's
-  NumPy arrays and the GIL's release included).
-- Rust: ``hdi::run(&p)`` in a fresh process (``crates/hdi-py/examples/rust_run.rs``),
-  after one warm-up run, timed with ``Instant`` around the call.
+Every comparison interleaves its two sides (A, B, A, B, …) so that a change of the
+machine's load reaches both alike, and reports each side's best (the least
+disturbed) and median:
 
-The two alternate, one pair after another, and each side's median is reported. Then,
-in one interpreter, alternately: ``hdi._native.rust_wall_time(p)`` (the same work in
-Rust, timed there: the disk, the run, its report and JSON) against ``hdi.simulate(p)``,
-which isolates what the binding adds from the noise between processes. Last, one run
-alone against two runs on two threads (the wall time until both finished), from
-Python and from Rust (``rust_run N 2``), medians again.
+1. In one interpreter: ``hdi._native.rust_wall_time(p)`` (the work of
+   ``hdi.simulate`` timed inside Rust: the disk, the run, its report and JSON)
+   against ``hdi.simulate(p)`` timed around the call in Python (the arrays, the dict
+   of the summary, the GIL's release included).
+2. In fresh processes, after one warm-up run each: ``hdi.simulate(p)`` against
+   ``hdi::run(&p)`` (``crates/hdi-py/examples/rust_run.rs``, timed with ``Instant``).
+3. Threads, from Python: one run alone against two runs (seeds 1 and 2) on two
+   ``threading.Thread`` s, the wall time until both finished, with the process's CPU
+   time over that wall time (how many cores it kept busy); the same from Rust
+   (``rust_run 2 1`` against ``rust_run 2 2``, the second line of each).
+
+The load average (``os.getloadavg``) is printed before and after: on a shared machine
+the wall times mean little without it.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
 import threading
 import time
 from pathlib import Path
+from typing import Callable, List, Tuple
 
 PYTHON_ONE = """
 import time, hdi
 p = hdi.Params({"solver.policy": "adaptive"})
 hdi.simulate(p)
 t = time.perf_counter(); run = hdi.simulate(p); wall = time.perf_counter() - t
-print(wall, run.summary["wall_time"], run.z1max)
+print(wall, run.z1max)
 """
 
 
-def rust_once(binary: Path) -> float:
-    out = subprocess.run([str(binary), "2"], capture_output=True, text=True, check=True).stdout
-    return float(out.splitlines()[-1].split()[0])
+def children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
-def python_once() -> tuple[float, float]:
+def rust_once(binary: Path, threads: int) -> Tuple[float, float]:
+    """Wall time of the second of two runs (on ``threads`` threads) [s], and the CPU
+    time of the whole process [s]."""
+    cpu = children_cpu()
+    out = subprocess.run(
+        [str(binary), "2", str(threads)], capture_output=True, text=True, check=True
+    ).stdout
+    return float(out.splitlines()[-1].split()[0]), children_cpu() - cpu
+
+
+def python_once() -> float:
     out = subprocess.run(
         [sys.executable, "-c", PYTHON_ONE], capture_output=True, text=True, check=True
     ).stdout
-    wall, inner, _ = out.split()
-    return float(wall), float(inner)
+    return float(out.split()[0])
 
 
-def in_process(repeats: int) -> tuple[list[float], list[float]]:
-    import hdi
-
-    p = hdi.Params({"solver.policy": "adaptive"})
-    hdi.simulate(p)
-    rust, python = [], []
+def interleaved(
+    repeats: int, a: Callable[[], float], b: Callable[[], float]
+) -> Tuple[List[float], List[float]]:
+    xs, ys = [], []
     for _ in range(repeats):
-        rust.append(hdi._native.rust_wall_time(p))
-        t = time.perf_counter()
-        hdi.simulate(p)
-        python.append(time.perf_counter() - t)
-    return rust, python
+        xs.append(a())
+        ys.append(b())
+    return xs, ys
 
 
-def rust_threads(binary: Path, repeats: int, n: int) -> list[float]:
-    out = subprocess.run(
-        [str(binary), str(repeats + 1), str(n)], capture_output=True, text=True, check=True
-    ).stdout
-    return [float(line.split()[0]) for line in out.splitlines()[1:]]
-
-
-def threads(repeats: int) -> tuple[list[float], list[float]]:
-    import hdi
-
-    p = hdi.Params({"solver.policy": "adaptive"})
-    q = p.replace({"surface.seed": 2})
-    hdi.simulate(p)
-    one, two = [], []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        hdi.simulate(p)
-        one.append(time.perf_counter() - t)
-        workers = [threading.Thread(target=hdi.simulate, args=(x,)) for x in (p, q)]
-        t = time.perf_counter()
-        for w in workers:
-            w.start()
-        for w in workers:
-            w.join()
-        two.append(time.perf_counter() - t)
-    return one, two
+def show(label: str, xs: List[float]) -> str:
+    return f"{label:<34} best {min(xs):.4f} s  median {statistics.median(xs):.4f} s"
 
 
 def main() -> None:
     repo = Path(__file__).resolve().parents[2]
     target = Path(os.environ.get("CARGO_TARGET_DIR", repo / "target"))
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--repeats", type=int, default=11)
     ap.add_argument("--rust", type=Path, default=target / "release" / "examples" / "rust_run")
     args = ap.parse_args()
     import hdi
 
+    n = args.repeats
     print(f"hdi {hdi.__version__}, Python {sys.version.split()[0]}, {os.cpu_count()} cores, "
-          f"load average {os.getloadavg()[0]:.2f}")
-    rust, python, inner = [], [], []
-    for _ in range(args.repeats):
-        rust.append(rust_once(args.rust))
-        w, i = python_once()
-        python.append(w)
-        inner.append(i)
-    r, p = statistics.median(rust), statistics.median(python)
-    print(f"rust   hdi::run        median {r:.4f} s  ({', '.join(f'{x:.3f}' for x in rust)})")
-    print(f"python hdi.simulate    median {p:.4f} s  ({', '.join(f'{x:.3f}' for x in python)})")
-    print(f"python overhead        {100 * (p - r) / r:+.1f} % of the Rust run")
-    d = [w - i for w, i in zip(python, inner)]
-    print(f"python wall - summary wall_time: median {1e3 * statistics.median(d):.1f} ms "
-          "(after the run: its report, its JSON, the arrays, dropping the disk)")
-    rr, pp = in_process(args.repeats)
-    r, p = statistics.median(rr), statistics.median(pp)
-    pairs = statistics.median([b - a for a, b in zip(rr, pp)])
-    print(f"in one interpreter: rust_wall_time median {r:.4f} s, hdi.simulate median {p:.4f} s: "
-          f"{100 * (p - r) / r:+.2f} %; per pair {1e3 * pairs:+.2f} ms")
-    one, two = threads(args.repeats)
-    o, t = statistics.median(one), statistics.median(two)
-    print(f"python: one run alone          median {o:.4f} s")
-    print(f"python: two runs, two threads  median {t:.4f} s  = {t / o:.2f} x one run")
-    o, t = (statistics.median(rust_threads(args.rust, args.repeats, n)) for n in (1, 2))
-    print(f"rust:   one run alone          median {o:.4f} s")
-    print(f"rust:   two runs, two threads  median {t:.4f} s  = {t / o:.2f} x one run")
+          f"load average {os.getloadavg()[0]:.2f}, {n} repeats")
+    p = hdi.Params({"solver.policy": "adaptive"})
+    q = p.replace({"surface.seed": 2})
+    hdi.simulate(p)
+
+    def simulate() -> float:
+        t = time.perf_counter()
+        hdi.simulate(p)
+        return time.perf_counter() - t
+
+    rust, python = interleaved(n, lambda: hdi._native.rust_wall_time(p), simulate)
+    pairs = [b - a for a, b in zip(rust, python)]
+    print("1. one interpreter")
+    print("  " + show("rust_wall_time (work in Rust)", rust))
+    print("  " + show("hdi.simulate (around the call)", python))
+    print(f"  Python - Rust: best {100 * (min(python) - min(rust)) / min(rust):+.2f} %, "
+          f"median of the pairs {1e3 * statistics.median(pairs):+.2f} ms "
+          f"({100 * statistics.median(pairs) / statistics.median(rust):+.2f} %)")
+
+    rust, python = interleaved(n, lambda: rust_once(args.rust, 1)[0], python_once)
+    print("2. fresh processes")
+    print("  " + show("rust: hdi::run", rust))
+    print("  " + show("python: hdi.simulate", python))
+    print(f"  Python - Rust: best {100 * (min(python) - min(rust)) / min(rust):+.2f} %, "
+          f"medians {100 * (statistics.median(python) - statistics.median(rust)) / statistics.median(rust):+.2f} %")
+
+    def one() -> Tuple[float, float]:
+        c, t = time.process_time(), time.perf_counter()
+        hdi.simulate(p)
+        return time.perf_counter() - t, time.process_time() - c
+
+    def two() -> Tuple[float, float]:
+        workers = [threading.Thread(target=hdi.simulate, args=(x,)) for x in (p, q)]
+        c, t = time.process_time(), time.perf_counter()
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        return time.perf_counter() - t, time.process_time() - c
+
+    print("3. threads")
+    for side, f1, f2 in [
+        ("python", one, two),
+        ("rust", lambda: rust_once(args.rust, 1), lambda: rust_once(args.rust, 2)),
+    ]:
+        ones, twos = [], []
+        for _ in range(n):
+            ones.append(f1())
+            twos.append(f2())
+        w1, w2 = [w for w, _ in ones], [w for w, _ in twos]
+        busy = statistics.median([c / w for w, c in twos]) if side == "python" else None
+        print("  " + show(f"{side}: one run", w1))
+        print("  " + show(f"{side}: two runs on two threads", w2))
+        extra = f", CPU/wall while two ran: median {busy:.2f} cores" if busy else ""
+        print(f"  {side}: two / one: best {min(w2) / min(w1):.2f}, "
+              f"medians {statistics.median(w2) / statistics.median(w1):.2f}{extra}")
     print(f"load average {os.getloadavg()[0]:.2f}")
 
 
