@@ -24,7 +24,7 @@ use hdi::slider::{
     available_memory, regime_index, run_memory,
 };
 use hdi::surface::Surface;
-use numpy::{PyArray1, PyReadonlyArray2};
+use numpy::{Element, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -242,15 +242,36 @@ fn changes<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
     Ok(dict)
 }
 
-/// Runs one simulation of `params` (over `heights` \[m\], shape (n_y, n_x), spacings
-/// `dx`, `dy` \[m\], when given): returns the text of `summary.json`, the columns of
-/// `trajectory.csv` and the regime changes.
+/// The heights of a 2-D NumPy array of `T` as one row-major `Vec<f64>` and its shape
+/// (n_y, n_x), or `None` if `a` is no such array. The one copy there is: one pass
+/// over the array, over its memory when it is C-contiguous, else in its logical order
+/// (any strides), each element widened to f64 (exact from float32).
+fn heights_of<T: Element + Copy>(
+    a: &Bound<'_, PyAny>,
+    widen: impl Fn(T) -> f64,
+) -> Option<PyResult<(Vec<f64>, usize, usize)>> {
+    let array = a.cast::<PyArray2<T>>().ok()?;
+    Some((|| {
+        let ro = array.try_readonly()?;
+        let view = ro.as_array();
+        let (ny, nx) = view.dim();
+        let values = match view.as_slice() {
+            Some(s) => s.iter().map(|&x| widen(x)).collect(),
+            None => view.iter().map(|&x| widen(x)).collect(),
+        };
+        Ok((values, nx, ny))
+    })())
+}
+
+/// Runs one simulation of `params` (over `heights` \[m\], a 2-D float64 or float32
+/// array of shape (n_y, n_x), spacings `dx`, `dy` \[m\], when given): returns the text
+/// of `summary.json`, the columns of `trajectory.csv` and the regime changes.
 #[pyfunction]
 #[pyo3(signature = (params, heights=None, dx=None, dy=None))]
 pub fn simulate<'py>(
     py: Python<'py>,
     params: PyRef<'py, PyParams>,
-    heights: Option<PyReadonlyArray2<'py, f64>>,
+    heights: Option<Bound<'py, PyAny>>,
     dx: Option<f64>,
     dy: Option<f64>,
 ) -> PyResult<(String, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
@@ -259,11 +280,14 @@ pub fn simulate<'py>(
     let heights = match heights {
         None => None,
         Some(a) => {
-            let (ny, nx) = a.as_array().dim();
-            let values = match a.as_slice() {
-                Ok(s) => s.to_vec(),
-                Err(_) => a.as_array().iter().copied().collect(),
-            };
+            let (values, nx, ny) = heights_of::<f64>(&a, |x| x)
+                .or_else(|| heights_of::<f32>(&a, f64::from))
+                .unwrap_or_else(|| {
+                    Err(err(
+                        Kind::Config,
+                        "surface: expected a 2-D float64 or float32 NumPy array of heights",
+                    ))
+                })?;
             let h = Heights {
                 values,
                 nx,

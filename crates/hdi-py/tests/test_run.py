@@ -86,12 +86,22 @@ def test_a_run_over_its_own_disk_as_an_array_is_the_same_run(short) -> None:
         assert s == without_wall_time(a.summary)
     nx, ny = a.summary["grid"]
     assert b.summary["params"]["surface"]["nx"] == nx == disk.heights.shape[1]
-    # Any layout and float dtype is taken (copied once, in Rust or by NumPy).
+    # Any layout is taken as it is (copied once, in Rust, in logical order).
     fortran = np.asfortranarray(disk.heights)
     assert bits(hdi.simulate(short, surface=fortran).z1max) == bits(a.z1max)
-    sliced = np.concatenate([disk.heights, disk.heights], axis=1)[:, ::2]
-    assert not sliced.flags.c_contiguous
-    hdi.simulate(short, surface=sliced)
+    wide = np.repeat(disk.heights, 2, axis=1)[:, ::2]  # every other column: strides
+    assert not wide.flags.c_contiguous and np.array_equal(wide, disk.heights)
+    assert bits(hdi.simulate(short, surface=wide).z1max) == bits(a.z1max)
+    # float32 is widened exactly: the run of the same values given as float64.
+    single = disk.heights.astype(np.float32)
+    assert bits(hdi.simulate(short, surface=single).z1max) == bits(
+        hdi.simulate(short, surface=single.astype(np.float64)).z1max
+    )
+    # Other dtypes (and lists) go through NumPy's conversion first.
+    ints = np.zeros((ny, nx), dtype=np.int64)
+    assert hdi.simulate(short, surface=ints, dx=disk.dx, dy=disk.dy).z1max == hdi.simulate(
+        short, surface=np.zeros((ny, nx)), dx=disk.dx, dy=disk.dy
+    ).z1max
 
 
 def test_a_numpy_sinusoid_is_the_built_in_sinusoid_to_round_off(short) -> None:

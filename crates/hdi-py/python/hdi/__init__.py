@@ -187,10 +187,10 @@ def simulate(
         The parameters (a mapping of dotted keys is laid over the baseline).
     surface : array_like or Disk, optional
         A disk of your own instead of the one ``params`` describe: heights s [m] of
-        shape (n_y, n_x), row j at Y = j·dy, column i at X = i·dx, periodic. It is
-        copied once (no copy at all in Python for a C-contiguous float64 array) and
-        sampled by the interpolation of ``surface.interpolation`` (bicubic
-        Catmull-Rom by default). A :class:`Disk` brings its own dx and dy.
+        shape (n_y, n_x), row j at Y = j·dy, column i at X = i·dx, periodic. A
+        float64 or float32 array of any layout is copied once, in Rust (other dtypes
+        are converted by NumPy first), and sampled by the interpolation of
+        ``surface.interpolation`` (bicubic Catmull-Rom by default). A :class:`Disk` brings its own dx and dy.
     dx, dy : float, optional
         The grid spacings Δx, Δy [m] of ``surface``; by default ``surface.dx`` and
         ``surface.dy`` of ``params``.
@@ -221,7 +221,11 @@ def simulate(
             dx = surface.dx if dx is None else dx
             dy = surface.dy if dy is None else dy
             surface = surface.heights
-        heights = np.ascontiguousarray(surface, dtype=np.float64)
+        # An array of float64 (any layout) or float32 goes to Rust as it is and is
+        # copied once there; anything else is converted by NumPy first.
+        heights = surface if isinstance(surface, np.ndarray) else np.asarray(surface)
+        if heights.dtype not in (np.float64, np.float32):
+            heights = np.asarray(heights, dtype=np.float64)
         if heights.ndim != 2:
             raise ConfigError(
                 f"surface: expected a 2-D array of heights of shape (n_y, n_x), "

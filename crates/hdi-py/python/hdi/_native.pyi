@@ -110,7 +110,7 @@ def set_args(mapping: Optional[Mapping[str, _Value]]) -> List[str]:
 
 def simulate(
     params: Params,
-    heights: Optional[npt.NDArray[np.float64]] = None,
+    heights: Optional[npt.NDArray[Union[np.float64, np.float32]]] = None,
     dx: Optional[float] = None,
     dy: Optional[float] = None,
 ) -> Tuple[str, Dict[str, npt.NDArray[np.float64]], Dict[str, np.ndarray]]:
