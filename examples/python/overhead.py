@@ -12,12 +12,15 @@ disturbed) and median:
 1. In one interpreter: ``hdi._native.rust_wall_time(p)`` (the work of
    ``hdi.simulate`` timed inside Rust: the disk, the run, its report and JSON)
    against ``hdi.simulate(p)`` timed around the call in Python (the arrays, the dict
-   of the summary, the GIL's release included).
+   of the summary, the GIL's release included); and the CPU time of the calling
+   thread around each call (``time.thread_time``: the run stays on that thread),
+   which waiting for a core does not inflate.
 2. In fresh processes, after one warm-up run each: ``hdi.simulate(p)`` against
    ``hdi::run(&p)`` (``crates/hdi-py/examples/rust_run.rs``, timed with ``Instant``).
 3. Threads, from Python: one run alone against two runs (seeds 1 and 2) on two
    ``threading.Thread`` s, the wall time until both finished, with the process's CPU
-   time over that wall time (how many cores it kept busy); the same from Rust
+   time over the wall time of each (how many cores it kept busy: a GIL held by the
+   runs would keep the two threads at the one run's figure); the same from Rust
    (``rust_run 2 1`` against ``rust_run 2 2``, the second line of each).
 
 The load average (``os.getloadavg``) is printed before and after: on a shared machine
@@ -35,7 +38,7 @@ import sys
 import threading
 import time
 from pathlib import Path
-from typing import Callable, List, Tuple
+from typing import Callable, Dict, List, Tuple
 
 PYTHON_ONE = """
 import time, hdi
@@ -98,19 +101,31 @@ def main() -> None:
     q = p.replace({"surface.seed": 2})
     hdi.simulate(p)
 
-    def simulate() -> float:
-        t = time.perf_counter()
-        hdi.simulate(p)
-        return time.perf_counter() - t
+    cpu: Dict[str, List[float]] = {"rust": [], "python": []}
 
-    rust, python = interleaved(n, lambda: hdi._native.rust_wall_time(p), simulate)
-    pairs = [b - a for a, b in zip(rust, python)]
+    def in_rust() -> float:
+        c = time.thread_time()
+        wall = hdi._native.rust_wall_time(p)
+        cpu["rust"].append(time.thread_time() - c)
+        return wall
+
+    def simulate() -> float:
+        c, t = time.thread_time(), time.perf_counter()
+        hdi.simulate(p)
+        wall = time.perf_counter() - t
+        cpu["python"].append(time.thread_time() - c)
+        return wall
+
+    rust, python = interleaved(n, in_rust, simulate)
     print("1. one interpreter")
-    print("  " + show("rust_wall_time (work in Rust)", rust))
-    print("  " + show("hdi.simulate (around the call)", python))
-    print(f"  Python - Rust: best {100 * (min(python) - min(rust)) / min(rust):+.2f} %, "
-          f"median of the pairs {1e3 * statistics.median(pairs):+.2f} ms "
-          f"({100 * statistics.median(pairs) / statistics.median(rust):+.2f} %)")
+    for what, xs, ys in [("wall", rust, python), ("CPU of the thread", cpu["rust"], cpu["python"])]:
+        pairs = [b - a for a, b in zip(xs, ys)]
+        print(f"  {what}:")
+        print("    " + show("rust_wall_time (work in Rust)", xs))
+        print("    " + show("hdi.simulate (around the call)", ys))
+        print(f"    Python - Rust: best {100 * (min(ys) - min(xs)) / min(xs):+.2f} %, "
+              f"median of the pairs {1e3 * statistics.median(pairs):+.2f} ms "
+              f"({100 * statistics.median(pairs) / statistics.median(xs):+.2f} %)")
 
     rust, python = interleaved(n, lambda: rust_once(args.rust, 1)[0], python_once)
     print("2. fresh processes")
@@ -143,10 +158,14 @@ def main() -> None:
             ones.append(f1())
             twos.append(f2())
         w1, w2 = [w for w, _ in ones], [w for w, _ in twos]
-        busy = statistics.median([c / w for w, c in twos]) if side == "python" else None
         print("  " + show(f"{side}: one run", w1))
         print("  " + show(f"{side}: two runs on two threads", w2))
-        extra = f", CPU/wall while two ran: median {busy:.2f} cores" if busy else ""
+        extra = ""
+        if side == "python":
+            busy1 = statistics.median([c / w for w, c in ones])
+            busy2 = statistics.median([c / w for w, c in twos])
+            extra = (f"; process CPU/wall: one run {busy1:.2f} cores, two threads "
+                     f"{busy2:.2f} cores (medians)")
         print(f"  {side}: two / one: best {min(w2) / min(w1):.2f}, "
               f"medians {statistics.median(w2) / statistics.median(w1):.2f}{extra}")
     print(f"load average {os.getloadavg()[0]:.2f}")
