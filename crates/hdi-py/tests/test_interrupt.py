@@ -20,7 +20,9 @@ import hdi
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a child process")
 
 #: How late the KeyboardInterrupt may come after the signal [s]: the run looks at
-#: Python's signals every 50 ms.
+#: Python's signals every 50 ms (and stops at the end of that step), so 0.5 s is ten
+#: periods, room for a loaded machine that deschedules the child; a run that did not
+#: look would finish its seconds of work and miss it by far.
 LATENCY = 0.5
 
 
