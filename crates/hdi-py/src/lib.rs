@@ -27,6 +27,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<study::StudyRun>()?;
     m.add_function(wrap_pyfunction!(baseline, m)?)?;
     m.add_function(wrap_pyfunction!(calibrated, m)?)?;
+    m.add_function(wrap_pyfunction!(fitted, m)?)?;
     m.add_function(wrap_pyfunction!(params::set_args, m)?)?;
     m.add_function(wrap_pyfunction!(run::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(run::rust_wall_time, m)?)?;
@@ -41,6 +42,15 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
 fn baseline() -> params::PyParams {
     params::PyParams {
         inner: hdi::baseline(),
+    }
+}
+
+/// The calibration found by search (`hdi calibrate --config studies/calibrate.toml`;
+/// docs/reproduction.md), `hdi simulate --preset fitted`.
+#[pyfunction]
+fn fitted() -> params::PyParams {
+    params::PyParams {
+        inner: hdi::slider::Params::paper_fitted(),
     }
 }
 

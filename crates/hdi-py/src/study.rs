@@ -64,9 +64,10 @@ impl Failure {
 }
 
 /// Reads a study config as `hdi study --config` does: `[design]` (display units) and
-/// model tables (SI) with `sets` laid over them; a factor that the design varies may
-/// not be set by a model table or `sets`.
-fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, Failure> {
+/// model tables (SI) with `sets` (the preset's, then the user's) laid over them; a
+/// factor that the design varies may not be set by a model table or the user's
+/// `user_sets` (a preset may hold it: the design's values replace it).
+fn load(path: &Path, sets: &[String], user_sets: &[String]) -> Result<StudyConfig, Failure> {
     let text = std::fs::read_to_string(path).map_err(|source| {
         Failure::Config(ConfigError::ReadConfig {
             path: path.to_owned(),
@@ -93,7 +94,7 @@ fn load(path: &Path, sets: &[String]) -> Result<StudyConfig, Failure> {
             .get(section)
             .and_then(toml::Value::as_table)
             .is_some_and(|t| t.contains_key(name));
-        let in_set = sets
+        let in_set = user_sets
             .iter()
             .rev()
             .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
@@ -337,10 +338,13 @@ pub fn study(
         "calibrated" => {
             config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
         }
+        "fitted" => config::sets_between(&Params::paper_baseline(), &Params::paper_fitted()),
         other => {
             return Err(err(
                 Kind::Config,
-                format!("preset: `{other}` is not a preset: expected baseline or calibrated"),
+                format!(
+                    "preset: `{other}` is not a preset: expected baseline, calibrated or fitted"
+                ),
             ));
         }
     };
@@ -348,7 +352,7 @@ pub fn study(
     let fail = |f: Failure| f.into_py(&sets);
     let shard = shard_of(shard.as_deref().unwrap_or("0/1")).map_err(fail)?;
     let threads = threads_of(threads).map_err(fail)?;
-    let cfg = load(&config, &all_sets).map_err(fail)?;
+    let cfg = load(&config, &all_sets, &sets).map_err(fail)?;
     let stem = config
         .file_stem()
         .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned());

@@ -21,6 +21,8 @@ def test_baseline_and_calibrated_are_the_command_lines(cli) -> None:
         "contact.damping_ratio": 0.05,
         "contact.friction": 0.1,
     }
+    assert hdi.fitted().to_toml() == cli("params", "--preset", "fitted").stdout
+    assert hdi.fitted()["contact.damping_mass"] == 3.86e-7
 
 
 def test_keys_are_those_of_hdi_params() -> None:

@@ -16,6 +16,7 @@ __all__ = [
     "StudyRun",
     "baseline",
     "calibrated",
+    "fitted",
     "set_args",
     "simulate",
     "rust_wall_time",
@@ -104,6 +105,11 @@ def baseline() -> Params:
 def calibrated() -> Params:
     """The calibration of docs/reproduction.md (``--preset calibrated``): a 0.1 mg
     slider, contact damping ratio 0.05, friction 0.1."""
+
+def fitted() -> Params:
+    """The calibration found by search (``--preset fitted``; docs/reproduction.md): a
+    0.0841 mg slider 1.10 mm long with its pads moved, contact damping ratio 0.0184 of
+    a fixed 0.386 mg, friction 0.366, a 35.2 N/m suspension."""
 
 def set_args(mapping: Optional[Mapping[str, _Value]]) -> List[str]:
     """The ``KEY=VALUE`` arguments of ``--set`` for a mapping of dotted keys."""
