@@ -7,22 +7,18 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
-use hdi::config::{self, ConfigError, Origin};
+use hdi::config::ConfigError;
 use hdi::slider::Params;
 use hdi::study::{
     Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
-    RunRecord, RunSpec, Shard, StudyDir, StudyError, StudySummary, TableOne, factor_key,
+    RunRecord, Shard, StudyConfigError, StudyDir, StudyError, StudySummary, TableOne,
     paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
     simulate_run, slider_study,
 };
 
 use crate::atomic::OutputSet;
-use crate::cli::{Preset, with_preset};
+use crate::cli::Preset;
 use crate::error::CliError;
-
-/// The top-level table of a study config that holds the design; every other table
-/// is a model parameter section, as in `hdi params`.
-const DESIGN_TABLE: &str = "design";
 
 /// The files a study folder gets besides `study.json` and `runs.csv`, written together
 /// once every run is there (or removed together when they cannot be made): Table I and
@@ -112,26 +108,16 @@ pub struct MergeArgs {
     pub shards: Vec<PathBuf>,
 }
 
-/// A study config: its design, its runs, and the model parameters its other tables
-/// give.
-pub struct StudyConfig {
-    /// The design of runs (SI).
-    pub design: Design,
-    /// Its runs.
-    pub runs: Vec<RunSpec>,
-    /// The model parameters every run starts from.
-    pub params: Params,
-}
+/// A study config (read by `hdi_study::load_study_config`).
+pub use hdi::study::StudyConfig;
 
-impl StudyConfig {
-    /// The manifest of the study: what its folder must hold.
-    fn manifest(&self) -> Result<Manifest, CliError> {
-        let responses = paper_responses();
-        Ok(slider_study(&self.params, &self.runs, &responses)
-            .map_err(CliError::Study)?
-            .design(self.design.clone())
-            .manifest())
-    }
+/// The manifest of a study config's study: what its folder must hold.
+fn manifest_of(cfg: &StudyConfig) -> Result<Manifest, CliError> {
+    let responses = paper_responses();
+    Ok(slider_study(&cfg.params, &cfg.runs, &responses)
+        .map_err(CliError::Study)?
+        .design(cfg.design.clone())
+        .manifest())
 }
 
 /// Reads a study config: `[design]` (display units) and model tables (SI) over the
@@ -159,98 +145,10 @@ pub fn load_skipping(
     user_sets: &[String],
     skip: &[&str],
 ) -> Result<StudyConfig, CliError> {
-    let sets = &with_preset(preset, user_sets);
-    let text = std::fs::read_to_string(path).map_err(|source| {
-        CliError::Config(ConfigError::ReadConfig {
-            path: path.to_owned(),
-            source,
-        })
-    })?;
-    // The model tables first: a file that is not TOML is reported as such.
-    let skipped: Vec<&str> = std::iter::once(DESIGN_TABLE)
-        .chain(skip.iter().copied())
-        .collect();
-    let params = config::load_except(Some(path), sets, &skipped)?;
-    let design = Design::from_toml_str(&text).map_err(|e| match e {
-        StudyError::ConfigParse { line, message } => CliError::Config(ConfigError::BadValue {
-            key: DESIGN_TABLE.to_owned(),
-            origin: Some(Origin::File {
-                path: path.to_owned(),
-                line,
-            }),
-            message,
-        }),
-        other => CliError::Study(other),
-    })?;
-    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
-    for f in design.sets() {
-        let key = factor_key(f);
-        let (section, name) = key.split_once('.').unwrap_or((key, ""));
-        let in_file = table
-            .get(section)
-            .and_then(toml::Value::as_table)
-            .is_some_and(|t| t.contains_key(name));
-        let in_set = user_sets
-            .iter()
-            .rev()
-            .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
-        let origin = match (in_set, in_file) {
-            (Some(s), _) => Some(Origin::Set(s.clone())),
-            (None, true) => Some(Origin::File {
-                path: path.to_owned(),
-                line: line_of_key(&text, section, name),
-            }),
-            (None, false) => None,
-        };
-        if let Some(origin) = origin {
-            return Err(CliError::Config(ConfigError::BadValue {
-                key: key.to_owned(),
-                origin: Some(origin),
-                message: format!(
-                    "the design sets {f} in every run, so {key} here would be ignored: leave \
-                     it out of the config's tables and --set (design.fixed fixes a factor)"
-                ),
-            }));
-        }
-    }
-    let runs = design.runs().map_err(CliError::Study)?;
-    let mut params = params;
-    if design.shared_surface() {
-        hdi::study::share_surface(&mut params, &runs);
-    }
-    // Every run's parameters are checked before any runs: a level the model cannot
-    // run (an rms of 1e300 m) is bad input, not a thousand failed runs.
-    for spec in &runs {
-        if let Err(e) = hdi::study::run_params(&params, spec).validate() {
-            return Err(CliError::Config(ConfigError::BadValue {
-                key: DESIGN_TABLE.to_owned(),
-                origin: Some(Origin::File {
-                    path: path.to_owned(),
-                    line: line_of_key(&text, DESIGN_TABLE, "kind").max(1),
-                }),
-                message: format!("run {} of the design: {e}", spec.index),
-            }));
-        }
-    }
-    Ok(StudyConfig {
-        design,
-        runs,
-        params,
+    hdi::study::load_study_config(path, &preset.sets(), user_sets, skip).map_err(|e| match e {
+        StudyConfigError::Config(e) => CliError::Config(e),
+        StudyConfigError::Study(e) => CliError::Study(e),
     })
-}
-
-/// 1-based line of `name` inside `[section]` of a TOML text (1 if not found).
-fn line_of_key(text: &str, section: &str, name: &str) -> usize {
-    let mut in_section = false;
-    for (i, line) in text.lines().enumerate() {
-        let l = line.trim();
-        if l.starts_with('[') {
-            in_section = l.trim_matches(['[', ']', ' ']) == section;
-        } else if in_section && l.split('=').next().is_some_and(|k| k.trim() == name) {
-            return i + 1;
-        }
-    }
-    1
 }
 
 /// The file stem of a study config (`fig8` for `studies/fig8.toml`), naming its plots.
@@ -473,7 +371,7 @@ fn merge(
     m: &MergeArgs,
     config: Option<&StudyConfig>,
 ) -> Result<((usize, usize), Vec<PathBuf>), CliError> {
-    let expected = config.map(StudyConfig::manifest).transpose()?;
+    let expected = config.map(manifest_of).transpose()?;
     let merged = hdi::study::merge(&m.shards, &m.out, expected.as_ref(), m.partial)
         .map_err(CliError::Study)?;
     let design = config

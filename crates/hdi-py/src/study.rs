@@ -10,13 +10,13 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 
-use hdi::config::{self, ConfigError, Origin};
+use hdi::config::{self, ConfigError};
 use hdi::slider::{Params, Simulation};
 use hdi::study::{
     Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
-    RunRecord, RunResponse, RunSpec, Shard, Sink, StudyDir, StudyError, TableOne, factor_key,
-    paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
-    run_params, slider_study,
+    RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig, StudyConfigError, StudyDir,
+    StudyError, TableOne, paper_responses, partial_residuals, plot_coefficients, plot_one_factor,
+    plot_partial_residuals, run_params, slider_study,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -24,9 +24,6 @@ use pyo3::types::{PyDict, PyList};
 
 use crate::errors::{Kind, config_err, err, study_err};
 use crate::run::{SIGNAL_PERIOD, Stopped, Watch, on_main_thread, run_watched};
-
-/// The top-level table of a study config that holds the design.
-const DESIGN_TABLE: &str = "design";
 
 /// The files a study folder gets besides `study.json` and `runs.csv` (as `hdi study`).
 const REGRESSION_FILES: [&str; 6] = [
@@ -40,13 +37,6 @@ const REGRESSION_FILES: [&str; 6] = [
 
 /// The fewest runs for which `analysis.*` is written (as `hdi study`).
 const ANALYSIS_MIN_RUNS: usize = 64;
-
-/// A study config: its design, its runs, the model parameters of its other tables.
-struct StudyConfig {
-    design: Design,
-    runs: Vec<RunSpec>,
-    params: Params,
-}
 
 /// An error of the study's input or run, before it becomes a Python exception.
 enum Failure {
@@ -63,98 +53,13 @@ impl Failure {
     }
 }
 
-/// Reads a study config as `hdi study --config` does: `[design]` (display units) and
-/// model tables (SI) with `sets` (the preset's, then the user's) laid over them; a
-/// factor that the design varies may not be set by a model table or the user's
-/// `user_sets` (a preset may hold it: the design's values replace it).
-fn load(path: &Path, sets: &[String], user_sets: &[String]) -> Result<StudyConfig, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|source| {
-        Failure::Config(ConfigError::ReadConfig {
-            path: path.to_owned(),
-            source,
-        })
-    })?;
-    let params = config::load_except(Some(path), sets, &[DESIGN_TABLE]).map_err(Failure::Config)?;
-    let design = Design::from_toml_str(&text).map_err(|e| match e {
-        StudyError::ConfigParse { line, message } => Failure::Config(ConfigError::BadValue {
-            key: DESIGN_TABLE.to_owned(),
-            origin: Some(Origin::File {
-                path: path.to_owned(),
-                line,
-            }),
-            message,
-        }),
-        other => Failure::Study(other),
-    })?;
-    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
-    for f in design.sets() {
-        let key = factor_key(f);
-        let (section, name) = key.split_once('.').unwrap_or((key, ""));
-        let in_file = table
-            .get(section)
-            .and_then(toml::Value::as_table)
-            .is_some_and(|t| t.contains_key(name));
-        let in_set = user_sets
-            .iter()
-            .rev()
-            .find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
-        let origin = match (in_set, in_file) {
-            (Some(s), _) => Some(Origin::Set(s.clone())),
-            (None, true) => Some(Origin::File {
-                path: path.to_owned(),
-                line: line_of_key(&text, section, name),
-            }),
-            (None, false) => None,
-        };
-        if let Some(origin) = origin {
-            return Err(Failure::Config(ConfigError::BadValue {
-                key: key.to_owned(),
-                origin: Some(origin),
-                message: format!(
-                    "the design sets {f} in every run, so {key} here would be ignored: leave \
-                     it out of the config's tables and --set (design.fixed fixes a factor)"
-                ),
-            }));
-        }
-    }
-    let runs = design.runs().map_err(Failure::Study)?;
-    let mut params = params;
-    if design.shared_surface() {
-        hdi::study::share_surface(&mut params, &runs);
-    }
-    // Every run's parameters are checked before any runs: a level the model cannot
-    // run (an rms of 1e300 m) is bad input, not a thousand failed runs.
-    for spec in &runs {
-        if let Err(e) = run_params(&params, spec).validate() {
-            return Err(Failure::Config(ConfigError::BadValue {
-                key: DESIGN_TABLE.to_owned(),
-                origin: Some(Origin::File {
-                    path: path.to_owned(),
-                    line: line_of_key(&text, DESIGN_TABLE, "kind").max(1),
-                }),
-                message: format!("run {} of the design: {e}", spec.index),
-            }));
-        }
-    }
-    Ok(StudyConfig {
-        design,
-        runs,
-        params,
+/// Reads a study config as `hdi study --config` does, through the same
+/// `hdi::study::load_study_config`: the preset's sets, then the user's.
+fn load(path: &Path, preset_sets: &[String], user_sets: &[String]) -> Result<StudyConfig, Failure> {
+    hdi::study::load_study_config(path, preset_sets, user_sets, &[]).map_err(|e| match e {
+        StudyConfigError::Config(e) => Failure::Config(e),
+        StudyConfigError::Study(e) => Failure::Study(e),
     })
-}
-
-/// 1-based line of `name` inside `[section]` of a TOML text (1 if not found).
-fn line_of_key(text: &str, section: &str, name: &str) -> usize {
-    let mut in_section = false;
-    for (i, line) in text.lines().enumerate() {
-        let l = line.trim();
-        if l.starts_with('[') {
-            in_section = l.trim_matches(['[', ']', ' ']) == section;
-        } else if in_section && l.split('=').next().is_some_and(|k| k.trim() == name) {
-            return i + 1;
-        }
-    }
-    1
 }
 
 /// The shard: `K/N`, or `slurm` for a job array's environment: task (ID − MIN)/STEP of
@@ -333,7 +238,7 @@ pub fn study(
     threads: Option<usize>,
     retry_failed: bool,
 ) -> PyResult<StudyRun> {
-    let mut all_sets = match preset {
+    let preset_sets = match preset {
         "baseline" => Vec::new(),
         "calibrated" => {
             config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
@@ -348,11 +253,10 @@ pub fn study(
             ));
         }
     };
-    all_sets.extend(sets.iter().cloned());
     let fail = |f: Failure| f.into_py(&sets);
     let shard = shard_of(shard.as_deref().unwrap_or("0/1")).map_err(fail)?;
     let threads = threads_of(threads).map_err(fail)?;
-    let cfg = load(&config, &all_sets, &sets).map_err(fail)?;
+    let cfg = load(&config, &preset_sets, &sets).map_err(fail)?;
     let stem = config
         .file_stem()
         .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned());

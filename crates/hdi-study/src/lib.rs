@@ -90,6 +90,8 @@
 mod analysis;
 mod atomic;
 mod calibrate;
+#[cfg(feature = "config")]
+mod config_file;
 mod design;
 mod error;
 mod execute;
@@ -113,6 +115,8 @@ pub use analysis::{
     fit_points, partial_residuals, points, quantile, samples, surface,
 };
 pub use calibrate::{Candidate, Dim, Score, Search, best_of};
+#[cfg(feature = "config")]
+pub use config_file::{DESIGN_TABLE, StudyConfig, StudyConfigError, load_study_config};
 pub use design::{Design, MAX_RUNS, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
 pub use execute::{MAX_THREADS_PER_CORE, Study, StudyObserver, StudySummary, max_threads};
