@@ -97,46 +97,4 @@ impl CliError {
     }
 }
 
-/// The longest message printed \[characters\].
-const MAX_MESSAGE: usize = 2000;
-
-/// A message on one line: line breaks and other control characters escaped, every
-/// word longer than a value may be echoed cut ([`cut`]), and the whole cut in its
-/// middle past [`MAX_MESSAGE`] characters. The last guard of the one-line rule,
-/// whatever a library's message holds.
-#[must_use]
-pub fn one_line(message: &str) -> String {
-    let words: Vec<String> = message
-        .split(' ')
-        .map(|w| {
-            if w.chars().count() > hdi::slider::MAX_ECHO || w.contains(char::is_control) {
-                cut(w)
-            } else {
-                w.to_owned()
-            }
-        })
-        .collect();
-    let line = words.join(" ");
-    let n = line.chars().count();
-    if n <= MAX_MESSAGE {
-        return line;
-    }
-    let head: String = line.chars().take(MAX_MESSAGE / 2).collect();
-    let tail: String = line.chars().skip(n - MAX_MESSAGE / 2).collect();
-    format!("{head} … ({n} characters) … {tail}")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn messages_are_one_short_line() {
-        let long = "a".repeat(50_000_000);
-        let m = one_line(&format!("cannot read {long}: no such file\nsecond line"));
-        assert!(!m.contains('\n') && m.chars().count() < 300, "{}", m.len());
-        assert!(m.starts_with("cannot read aaaa") && m.contains("(50000001 characters)"));
-        assert!(m.ends_with("file\\nsecond line"), "{m}");
-        assert_eq!(one_line("short and sweet"), "short and sweet");
-    }
-}
+pub use hdi::slider::one_line;

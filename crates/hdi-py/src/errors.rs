@@ -13,7 +13,7 @@
 //! | a study's other failures (I/O, plots) | `hdi.StudyError` (a `RuntimeError`) |
 
 use hdi::config::ConfigError;
-use hdi::slider::{MAX_ECHO, SliderError, cut};
+use hdi::slider::{SliderError, one_line};
 use hdi::study::StudyError;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -56,35 +56,6 @@ pub fn err(kind: Kind, message: impl Into<String>) -> PyErr {
             Err(e) => PyRuntimeError::new_err(format!("{message} (and hdi._errors: {e})")),
         }
     })
-}
-
-/// The longest message \[characters\], as the command line's.
-const MAX_MESSAGE: usize = 2000;
-
-/// A message on one line, as the command line prints it (`one_line` of
-/// `crates/hdi-cli/src/error.rs`, binary-internal, hence restated: keep the two in
-/// step): line breaks and other control characters escaped, every word longer than a
-/// value may be echoed cut ([`cut`]), and the whole cut in its middle past
-/// [`MAX_MESSAGE`] characters.
-pub fn one_line(message: &str) -> String {
-    let words: Vec<String> = message
-        .split(' ')
-        .map(|w| {
-            if w.chars().count() > MAX_ECHO || w.contains(char::is_control) {
-                cut(w)
-            } else {
-                w.to_owned()
-            }
-        })
-        .collect();
-    let line = words.join(" ");
-    let n = line.chars().count();
-    if n <= MAX_MESSAGE {
-        return line;
-    }
-    let head: String = line.chars().take(MAX_MESSAGE / 2).collect();
-    let tail: String = line.chars().skip(n - MAX_MESSAGE / 2).collect();
-    format!("{head} … ({n} characters) … {tail}")
 }
 
 /// The message of a config error, without the `--set KEY=VALUE: ` that the command

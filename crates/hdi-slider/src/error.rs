@@ -255,6 +255,36 @@ pub fn cut(value: &str) -> String {
     format!("{head}…{tail} ({} characters)", value.chars().count())
 }
 
+/// The longest message [`one_line`] leaves whole \[characters\].
+pub const MAX_MESSAGE: usize = 2000;
+
+/// A message on one line, as the `hdi` binary prints it and the Python package raises
+/// it: line breaks and other control characters escaped, every word longer than a
+/// value may be echoed cut ([`cut`]), and the whole cut in its middle past
+/// [`MAX_MESSAGE`] characters. The last guard of the one-line rule, whatever a
+/// library's message holds.
+#[must_use]
+pub fn one_line(message: &str) -> String {
+    let words: Vec<String> = message
+        .split(' ')
+        .map(|w| {
+            if w.chars().count() > MAX_ECHO || w.contains(char::is_control) {
+                cut(w)
+            } else {
+                w.to_owned()
+            }
+        })
+        .collect();
+    let line = words.join(" ");
+    let n = line.chars().count();
+    if n <= MAX_MESSAGE {
+        return line;
+    }
+    let head: String = line.chars().take(MAX_MESSAGE / 2).collect();
+    let tail: String = line.chars().skip(n - MAX_MESSAGE / 2).collect();
+    format!("{head} … ({n} characters) … {tail}")
+}
+
 /// `s` with its control characters escaped (a line break as `\n`), on one line.
 pub(crate) fn escape_controls(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -271,6 +301,16 @@ pub(crate) fn escape_controls(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn messages_are_one_short_line() {
+        let long = "a".repeat(50_000_000);
+        let m = one_line(&format!("cannot read {long}: no such file\nsecond line"));
+        assert!(!m.contains('\n') && m.chars().count() < 300, "{}", m.len());
+        assert!(m.starts_with("cannot read aaaa") && m.contains("(50000001 characters)"));
+        assert!(m.ends_with("file\\nsecond line"), "{m}");
+        assert_eq!(one_line("short and sweet"), "short and sweet");
+    }
 
     #[test]
     fn numbers_are_short_and_exact() {

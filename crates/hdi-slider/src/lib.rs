@@ -86,7 +86,7 @@ pub use disk::{
 pub use disk_stats::{
     AcfRow, DiskStats, Grid, Measured, Target, disk_stats, report_lags, target_acf,
 };
-pub use error::{MAX_ECHO, SliderError, cut, format_bytes, format_float};
+pub use error::{MAX_ECHO, MAX_MESSAGE, SliderError, cut, format_bytes, format_float, one_line};
 pub use limits::{
     MAX_FILLING_ANGLE, MAX_FRICTION, MAX_GRID_SLOPE, MAX_HEIGHT, MAX_HERTZ_RATIO, MAX_SLOPE,
     MAX_SPEED, STEPS_PER_PERIOD, check_grid,
