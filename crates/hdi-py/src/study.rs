@@ -2,9 +2,10 @@
 //! design, parameters and identity, so that the command line and Python resume each
 //! other's folders), and `runs.csv` read back as columns.
 //!
-//! The config reading, the shard and thread arguments and the outputs written once
-//! every run is there are those of `crates/hdi-cli/src/study.rs` (binary-internal,
-//! hence restated here): keep the two in step.
+//! The config is read by `hdi::study::load_study_config`, as the binary reads it. The
+//! shard and thread arguments and the outputs written once every run is there are
+//! those of `crates/hdi-cli/src/study.rs` (binary-internal, hence restated here): keep
+//! the two in step.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
