@@ -10,8 +10,8 @@ use clap::{Args, Subcommand};
 use hdi::config::ConfigError;
 use hdi::slider::Params;
 use hdi::study::{
-    Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
-    RunRecord, Shard, StudyConfigError, StudyDir, StudyError, StudySummary, TableOne,
+    Analysis, ArgNames, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot,
+    Response, RunRecord, Shard, StudyConfigError, StudyDir, StudyError, StudySummary, TableOne,
     paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
     simulate_run, slider_study,
 };
@@ -145,96 +145,21 @@ pub fn load_skipping(
     user_sets: &[String],
     skip: &[&str],
 ) -> Result<StudyConfig, CliError> {
-    hdi::study::load_study_config(path, &preset.sets(), user_sets, skip).map_err(|e| match e {
+    hdi::study::load_study_config(path, &preset.sets(), user_sets, skip).map_err(from_config)
+}
+
+/// A study config's or argument's error as the command line reports it.
+fn from_config(e: StudyConfigError) -> CliError {
+    match e {
         StudyConfigError::Config(e) => CliError::Config(e),
         StudyConfigError::Study(e) => CliError::Study(e),
-    })
+    }
 }
 
 /// The file stem of a study config (`fig8` for `studies/fig8.toml`), naming its plots.
 fn stem(path: Option<&Path>) -> String {
     path.and_then(|p| p.file_stem())
         .map_or_else(|| "study".to_owned(), |s| s.to_string_lossy().into_owned())
-}
-
-/// The shard of `--shard`: `K/N`, or `slurm` for a job array's environment: task
-/// (ID − MIN)/STEP of COUNT, refused unless the array is whole (COUNT tasks from MIN to
-/// MAX by STEP), so that a resubmission of some tasks (`--array=3,7`) cannot take
-/// another shard than its own.
-fn shard_of(arg: &str) -> Result<Shard, CliError> {
-    if arg != "slurm" {
-        return arg.parse().map_err(CliError::Study);
-    }
-    let bad = |message: String| {
-        CliError::Config(ConfigError::BadValue {
-            key: "--shard slurm".into(),
-            origin: None,
-            message,
-        })
-    };
-    let var = |name: &str, default: Option<usize>| -> Result<usize, CliError> {
-        match std::env::var(name) {
-            Ok(v) => v.trim().parse().map_err(|_| {
-                bad(format!(
-                    "{name} is `{v}`, not a number: run inside a Slurm job array (sbatch \
-                     --array), or give --shard K/N"
-                ))
-            }),
-            Err(_) => default.ok_or_else(|| {
-                bad(format!(
-                    "{name} is not set: run inside a Slurm job array (sbatch --array), or \
-                     give --shard K/N"
-                ))
-            }),
-        }
-    };
-    let id = var("SLURM_ARRAY_TASK_ID", None)?;
-    let min = var("SLURM_ARRAY_TASK_MIN", None)?;
-    let max = var("SLURM_ARRAY_TASK_MAX", None)?;
-    let count = var("SLURM_ARRAY_TASK_COUNT", None)?;
-    let step = var("SLURM_ARRAY_TASK_STEP", Some(1))?.max(1);
-    let whole = max >= min && (max - min) % step == 0 && (max - min) / step + 1 == count;
-    if !whole || id < min || (id - min) % step != 0 {
-        return Err(bad(format!(
-            "the array (tasks {min} to {max} by {step}, {count} of them, this one {id}) is \
-             not a whole range, so its task numbers do not name shards: give --shard K/N \
-             (deploy/slurm/ passes it)"
-        )));
-    }
-    Shard::new((id - min) / step, count).map_err(CliError::Study)
-}
-
-/// The thread count: `--threads`, else `SLURM_CPUS_PER_TASK` when set, else the
-/// library's default (one per core); refused above [`hdi::study::max_threads`], naming
-/// where the count came from.
-fn threads_of(flag: Option<usize>) -> Result<Option<usize>, CliError> {
-    let (n, from) = match (flag, std::env::var("SLURM_CPUS_PER_TASK")) {
-        (Some(n), _) => (n, "--threads".to_owned()),
-        (None, Ok(v)) if !v.trim().is_empty() => {
-            let n = v.trim().parse().map_err(|_| {
-                CliError::Config(ConfigError::BadValue {
-                    key: "SLURM_CPUS_PER_TASK".into(),
-                    origin: None,
-                    message: format!("`{v}` is not a thread count; give --threads N"),
-                })
-            })?;
-            (n, format!("SLURM_CPUS_PER_TASK={v}"))
-        }
-        _ => return Ok(None),
-    };
-    let max = hdi::study::max_threads();
-    if n == 0 || n > max {
-        return Err(CliError::Config(ConfigError::BadValue {
-            key: from,
-            origin: None,
-            message: format!(
-                "{n} threads is out of range: 1 to {max} ({} per core of this machine's {})",
-                hdi::study::MAX_THREADS_PER_CORE,
-                max / hdi::study::MAX_THREADS_PER_CORE
-            ),
-        }));
-    }
-    Ok(Some(n))
 }
 
 /// What `hdi study` did.
@@ -277,8 +202,9 @@ pub fn run(a: StudyArgs) -> Result<(), CliError> {
                     message: "hdi study needs --config FILE and --out DIR".into(),
                 }));
             };
-            let shard = shard_of(&a.shard)?;
-            let threads = threads_of(a.threads)?;
+            let shard = hdi::study::shard_arg(&a.shard, &ArgNames::CLI).map_err(from_config)?;
+            let threads =
+                hdi::study::threads_arg(a.threads, &ArgNames::CLI).map_err(from_config)?;
             let cfg = load(config, a.preset, &a.set)?;
             let r = study(
                 &cfg,

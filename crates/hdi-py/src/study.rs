@@ -2,10 +2,10 @@
 //! design, parameters and identity, so that the command line and Python resume each
 //! other's folders), and `runs.csv` read back as columns.
 //!
-//! The config is read by `hdi::study::load_study_config`, as the binary reads it. The
-//! shard and thread arguments and the outputs written once every run is there are
-//! those of `crates/hdi-cli/src/study.rs` (binary-internal, hence restated here): keep
-//! the two in step.
+//! The config is read by `hdi::study::load_study_config` and the shard and thread
+//! arguments by `shard_arg` and `threads_arg`, as the binary reads them. The outputs
+//! written once every run is there are those of `crates/hdi-cli/src/study.rs`
+//! (binary-internal, hence restated here): keep the two in step.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -14,10 +14,10 @@ use std::sync::mpsc;
 use hdi::config::{self, ConfigError};
 use hdi::slider::{Params, Simulation};
 use hdi::study::{
-    Analysis, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot, Response,
-    RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig, StudyConfigError, StudyDir,
-    StudyError, TableOne, paper_responses, partial_residuals, plot_coefficients, plot_one_factor,
-    plot_partial_residuals, run_params, slider_study,
+    Analysis, ArgNames, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot,
+    Response, RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig, StudyConfigError,
+    StudyDir, StudyError, TableOne, paper_responses, partial_residuals, plot_coefficients,
+    plot_one_factor, plot_partial_residuals, run_params, slider_study,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -57,90 +57,26 @@ impl Failure {
 /// Reads a study config as `hdi study --config` does, through the same
 /// `hdi::study::load_study_config`: the preset's sets, then the user's.
 fn load(path: &Path, preset_sets: &[String], user_sets: &[String]) -> Result<StudyConfig, Failure> {
-    hdi::study::load_study_config(path, preset_sets, user_sets, &[]).map_err(|e| match e {
-        StudyConfigError::Config(e) => Failure::Config(e),
-        StudyConfigError::Study(e) => Failure::Study(e),
-    })
+    hdi::study::load_study_config(path, preset_sets, user_sets, &[]).map_err(Failure::from)
 }
 
-/// The shard: `K/N`, or `slurm` for a job array's environment: task (ID − MIN)/STEP of
-/// COUNT, refused unless the array is whole (COUNT tasks from MIN to MAX by STEP), so
-/// that a resubmission of some tasks (`--array=3,7`) cannot take another shard than its
-/// own.
-fn shard_of(arg: &str) -> Result<Shard, Failure> {
-    if arg != "slurm" {
-        return arg.parse().map_err(Failure::Study);
-    }
-    let bad = |message: String| {
-        Failure::Config(ConfigError::BadValue {
-            key: "shard slurm".into(),
-            origin: None,
-            message,
-        })
-    };
-    let var = |name: &str, default: Option<usize>| -> Result<usize, Failure> {
-        match std::env::var(name) {
-            Ok(v) => v.trim().parse().map_err(|_| {
-                bad(format!(
-                    "{name} is `{v}`, not a number: run inside a Slurm job array (sbatch \
-                     --array), or give shard=\"K/N\""
-                ))
-            }),
-            Err(_) => default.ok_or_else(|| {
-                bad(format!(
-                    "{name} is not set: run inside a Slurm job array (sbatch --array), or \
-                     give shard=\"K/N\""
-                ))
-            }),
+impl From<StudyConfigError> for Failure {
+    fn from(e: StudyConfigError) -> Self {
+        match e {
+            StudyConfigError::Config(e) => Failure::Config(e),
+            StudyConfigError::Study(e) => Failure::Study(e),
         }
-    };
-    let id = var("SLURM_ARRAY_TASK_ID", None)?;
-    let min = var("SLURM_ARRAY_TASK_MIN", None)?;
-    let max = var("SLURM_ARRAY_TASK_MAX", None)?;
-    let count = var("SLURM_ARRAY_TASK_COUNT", None)?;
-    let step = var("SLURM_ARRAY_TASK_STEP", Some(1))?.max(1);
-    let whole = max >= min && (max - min) % step == 0 && (max - min) / step + 1 == count;
-    if !whole || id < min || (id - min) % step != 0 {
-        return Err(bad(format!(
-            "the array (tasks {min} to {max} by {step}, {count} of them, this one {id}) is \
-             not a whole range, so its task numbers do not name shards: give shard=\"K/N\""
-        )));
     }
-    Shard::new((id - min) / step, count).map_err(Failure::Study)
 }
 
-/// The thread count: `threads`, else `SLURM_CPUS_PER_TASK` when set, else the
-/// library's default (one per core); refused above [`hdi::study::max_threads`], naming
-/// where the count came from.
-fn threads_of(flag: Option<usize>) -> Result<Option<usize>, Failure> {
-    let (n, from) = match (flag, std::env::var("SLURM_CPUS_PER_TASK")) {
-        (Some(n), _) => (n, "threads".to_owned()),
-        (None, Ok(v)) if !v.trim().is_empty() => {
-            let n = v.trim().parse().map_err(|_| {
-                Failure::Config(ConfigError::BadValue {
-                    key: "SLURM_CPUS_PER_TASK".into(),
-                    origin: None,
-                    message: format!("`{v}` is not a thread count; give threads=N"),
-                })
-            })?;
-            (n, format!("SLURM_CPUS_PER_TASK={v}"))
-        }
-        _ => return Ok(None),
-    };
-    let max = hdi::study::max_threads();
-    if n == 0 || n > max {
-        return Err(Failure::Config(ConfigError::BadValue {
-            key: from,
-            origin: None,
-            message: format!(
-                "{n} threads is out of range: 1 to {max} ({} per core of this machine's {})",
-                hdi::study::MAX_THREADS_PER_CORE,
-                max / hdi::study::MAX_THREADS_PER_CORE
-            ),
-        }));
-    }
-    Ok(Some(n))
-}
+/// The names of `hdi.study`'s arguments in its messages.
+const NAMES: ArgNames = ArgNames {
+    shard_slurm: "shard slurm",
+    shard_by_hand: "shard=\"K/N\"",
+    shard_note: "",
+    threads: "threads",
+    threads_by_hand: "threads=N",
+};
 
 /// A study folder that takes no failed run once the study is being stopped: the runs
 /// cut short by the stop are not recorded (they run again on resume), and the refusal
@@ -255,8 +191,9 @@ pub fn study(
         }
     };
     let fail = |f: Failure| f.into_py(&sets);
-    let shard = shard_of(shard.as_deref().unwrap_or("0/1")).map_err(fail)?;
-    let threads = threads_of(threads).map_err(fail)?;
+    let shard = hdi::study::shard_arg(shard.as_deref().unwrap_or("0/1"), &NAMES)
+        .map_err(|e| fail(e.into()))?;
+    let threads = hdi::study::threads_arg(threads, &NAMES).map_err(|e| fail(e.into()))?;
     let cfg = load(&config, &preset_sets, &sets).map_err(fail)?;
     let stem = config
         .file_stem()

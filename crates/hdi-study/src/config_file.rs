@@ -9,7 +9,7 @@ use std::path::Path;
 use hdi_slider::Params;
 use hdi_slider::config::{self, ConfigError, Origin};
 
-use crate::{Design, RunSpec, StudyError, factor_key, run_params, share_surface};
+use crate::{Design, RunSpec, Shard, StudyError, factor_key, run_params, share_surface};
 
 /// The name of the design's table in a study config.
 pub const DESIGN_TABLE: &str = "design";
@@ -137,6 +137,127 @@ pub fn load_study_config(
         runs,
         params,
     })
+}
+
+/// How a caller names a study's shard and thread arguments in its messages: the
+/// command line's flags ([`ArgNames::CLI`]) or a function's keyword arguments.
+#[derive(Debug, Clone, Copy)]
+pub struct ArgNames {
+    /// The shard argument when it reads the Slurm array (`--shard slurm`).
+    pub shard_slurm: &'static str,
+    /// How to give a shard by hand (`--shard K/N`).
+    pub shard_by_hand: &'static str,
+    /// What the message of an array that is not a whole range adds after
+    /// `shard_by_hand` (where the caller's deployment passes it), or nothing.
+    pub shard_note: &'static str,
+    /// The thread-count argument (`--threads`).
+    pub threads: &'static str,
+    /// How to give a thread count by hand (`--threads N`).
+    pub threads_by_hand: &'static str,
+}
+
+impl ArgNames {
+    /// The `hdi study` command line's flags.
+    pub const CLI: ArgNames = ArgNames {
+        shard_slurm: "--shard slurm",
+        shard_by_hand: "--shard K/N",
+        shard_note: " (deploy/slurm/ passes it)",
+        threads: "--threads",
+        threads_by_hand: "--threads N",
+    };
+}
+
+/// The shard of a study argument: `K/N`, or `slurm` for a job array's environment: task
+/// (ID − MIN)/STEP of COUNT, refused unless the array is whole (COUNT tasks from MIN to
+/// MAX by STEP), so that a resubmission of some tasks (`--array=3,7`) cannot take
+/// another shard than its own.
+///
+/// # Errors
+/// [`StudyConfigError::Study`] for a `K/N` that is not a shard;
+/// [`StudyConfigError::Config`] for a Slurm environment that names no shard.
+pub fn shard_arg(arg: &str, names: &ArgNames) -> Result<Shard, StudyConfigError> {
+    if arg != "slurm" {
+        return Ok(arg.parse()?);
+    }
+    let bad = |message: String| ConfigError::BadValue {
+        key: names.shard_slurm.into(),
+        origin: None,
+        message,
+    };
+    let by_hand = names.shard_by_hand;
+    let var = |name: &str, default: Option<usize>| -> Result<usize, ConfigError> {
+        match std::env::var(name) {
+            Ok(v) => v.trim().parse().map_err(|_| {
+                bad(format!(
+                    "{name} is `{v}`, not a number: run inside a Slurm job array (sbatch \
+                     --array), or give {by_hand}"
+                ))
+            }),
+            Err(_) => default.ok_or_else(|| {
+                bad(format!(
+                    "{name} is not set: run inside a Slurm job array (sbatch --array), or \
+                     give {by_hand}"
+                ))
+            }),
+        }
+    };
+    let id = var("SLURM_ARRAY_TASK_ID", None)?;
+    let min = var("SLURM_ARRAY_TASK_MIN", None)?;
+    let max = var("SLURM_ARRAY_TASK_MAX", None)?;
+    let count = var("SLURM_ARRAY_TASK_COUNT", None)?;
+    let step = var("SLURM_ARRAY_TASK_STEP", Some(1))?.max(1);
+    let whole = max >= min && (max - min) % step == 0 && (max - min) / step + 1 == count;
+    if !whole || id < min || (id - min) % step != 0 {
+        return Err(bad(format!(
+            "the array (tasks {min} to {max} by {step}, {count} of them, this one {id}) is \
+             not a whole range, so its task numbers do not name shards: give {by_hand}{}",
+            names.shard_note
+        ))
+        .into());
+    }
+    Ok(Shard::new((id - min) / step, count)?)
+}
+
+/// The thread count of a study: `flag`, else `SLURM_CPUS_PER_TASK` when set, else
+/// `None` (the library's default, one per core); refused above
+/// [`crate::max_threads`], naming where the count came from.
+///
+/// # Errors
+/// [`StudyConfigError::Config`] for a count out of range or a `SLURM_CPUS_PER_TASK`
+/// that is not a number.
+pub fn threads_arg(
+    flag: Option<usize>,
+    names: &ArgNames,
+) -> Result<Option<usize>, StudyConfigError> {
+    let (n, from) = match (flag, std::env::var("SLURM_CPUS_PER_TASK")) {
+        (Some(n), _) => (n, names.threads.to_owned()),
+        (None, Ok(v)) if !v.trim().is_empty() => {
+            let n = v.trim().parse().map_err(|_| ConfigError::BadValue {
+                key: "SLURM_CPUS_PER_TASK".into(),
+                origin: None,
+                message: format!(
+                    "`{v}` is not a thread count; give {}",
+                    names.threads_by_hand
+                ),
+            })?;
+            (n, format!("SLURM_CPUS_PER_TASK={v}"))
+        }
+        _ => return Ok(None),
+    };
+    let max = crate::max_threads();
+    if n == 0 || n > max {
+        return Err(ConfigError::BadValue {
+            key: from,
+            origin: None,
+            message: format!(
+                "{n} threads is out of range: 1 to {max} ({} per core of this machine's {})",
+                crate::MAX_THREADS_PER_CORE,
+                max / crate::MAX_THREADS_PER_CORE
+            ),
+        }
+        .into());
+    }
+    Ok(Some(n))
 }
 
 /// 1-based line of `name` inside `[section]` of a TOML text (1 if not found).

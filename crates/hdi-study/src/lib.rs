@@ -116,7 +116,10 @@ pub use analysis::{
 };
 pub use calibrate::{Candidate, Dim, Score, Search, best_of};
 #[cfg(feature = "config")]
-pub use config_file::{DESIGN_TABLE, StudyConfig, StudyConfigError, load_study_config};
+pub use config_file::{
+    ArgNames, DESIGN_TABLE, StudyConfig, StudyConfigError, load_study_config, shard_arg,
+    threads_arg,
+};
 pub use design::{Design, MAX_RUNS, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
 pub use execute::{MAX_THREADS_PER_CORE, Study, StudyObserver, StudySummary, max_threads};
