@@ -105,7 +105,7 @@ fn the_documented_arrows_are_the_dependencies() {
         .filter(|(from, _)| from == "hdi-cli")
         .map(|(_, to)| to)
         .collect();
-    assert_eq!(cli, ["hdi"]);
+    assert_eq!(cli, ["hdi-sim"]);
 }
 
 #[test]

@@ -3,8 +3,8 @@
 //! The edge of the workspace for a user who does not write Rust: parameters in from a
 //! TOML config file and `--set KEY=VALUE` overrides, one simulation run, one disk
 //! surface or one study out as files other tools read (JSON, CSV, `.npy`) and SVG
-//! plots. Everything it computes comes from the facade crate `hdi`; this binary holds
-//! the arguments, the output files, the plots and the progress bars.
+//! plots. Everything it computes comes from the facade crate `hdi-sim` (library `hdi`);
+//! this binary holds the arguments, the output files, the plots and the progress bars.
 //!
 //! - Config files, `--set` values and every output file are SI (m, s, kg, N, Pa, J/m²,
 //!   rad); CSV column names carry their unit (`gap1_m`, `fz1_N`, `pc1_Pa`). Plots
