@@ -9,7 +9,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use hdi_forces::Regime;
 use hdi_ode::{AdaptiveOptions, StepControl, StepOutcome, Stepper, StepperOptions, System};
 use hdi_slider::{Disk, Params, State, Tripad, build_disk, initial_state};
-use hdi_surface::{Acf, HeightField, MovingAverage};
+use hdi_surface::{Acf, HeightField, MovingAverage, MovingAverageWorkspace};
 
 /// Grid spacing of the paper Δx = Δy \[m\] (paper §VI).
 const DX: f64 = 2e-6;
@@ -39,6 +39,17 @@ fn generation(c: &mut Criterion) {
     };
     g.bench_function("generate 4096x512", |b| {
         b.iter(|| black_box(&ma).generate(black_box(1)).unwrap())
+    });
+    // The same surface, bit for bit, with the transforms shared by two threads (a fresh
+    // workspace each time, as `Simulation::new` has: plans and filter included).
+    let two = std::num::NonZeroUsize::new(2).unwrap();
+    g.bench_function("generate 4096x512 2 threads", |b| {
+        b.iter(|| {
+            let mut workspace = MovingAverageWorkspace::new().with_threads(two);
+            black_box(&ma)
+                .generate_with(black_box(1), &mut workspace)
+                .unwrap()
+        })
     });
     g.finish();
 }

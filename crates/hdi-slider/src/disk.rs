@@ -140,12 +140,21 @@ pub fn grid_size(params: &Params) -> (usize, usize) {
 pub const MAX_GRID_NODES: usize = 1 << 28;
 
 /// Builds the disk of the run's parameters: generates a random surface, reads a file,
-/// or sets up an analytic one.
+/// or sets up an analytic one. A random surface is generated on as many threads as the
+/// machine has cores (`std::thread::available_parallelism`), with the same bits as on
+/// one ([`MovingAverageWorkspace::with_threads`]).
 ///
 /// # Errors
 /// [`SliderError::Surface`] when generation or reading fails.
 pub fn build_disk(params: &Params) -> Result<Disk, SliderError> {
-    build_disk_with(params, &mut MovingAverageWorkspace::new())
+    build_disk_with(params, &mut generation_workspace())
+}
+
+/// A fresh generation workspace on every core of the machine (one if their number
+/// cannot be read).
+pub(crate) fn generation_workspace() -> MovingAverageWorkspace {
+    let cores = std::thread::available_parallelism().unwrap_or(std::num::NonZeroUsize::MIN);
+    MovingAverageWorkspace::new().with_threads(cores)
 }
 
 /// Builds the disk of the run's parameters as [`build_disk`] does, bit for bit, with a

@@ -11,7 +11,7 @@ use hdi_ode::{OdeError, StepOutcome, Stepper};
 use hdi_surface::{HeightField, MovingAverageWorkspace};
 use nalgebra::{Matrix3, Vector3};
 
-use crate::disk::{Disk, build_disk_with};
+use crate::disk::{Disk, build_disk_with, generation_workspace};
 use crate::error::SliderError;
 use crate::model::{EVENT_NAMES, EVENTS_PER_PAD, State, Tripad};
 use crate::params::{Params, Start};
@@ -69,17 +69,20 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Validates the parameters and builds their disk (generating a random surface).
+    /// Validates the parameters and builds their disk (generating a random surface, on
+    /// as many threads as the machine has cores: [`build_disk`]).
     ///
     /// # Errors
     /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
     pub fn new(params: Params) -> Result<Self, SliderError> {
-        Simulation::new_with(params, &mut MovingAverageWorkspace::new())
+        Simulation::new_with(params, &mut generation_workspace())
     }
 
     /// Validates the parameters and builds their disk as [`Simulation::new`] does, bit
-    /// for bit, generating a random surface in `workspace` ([`build_disk_with`]): a
-    /// thread that runs many simulations keeps one workspace for all of them.
+    /// for bit, generating a random surface in `workspace` ([`build_disk_with`]), on its
+    /// threads: a thread that runs many simulations keeps one workspace for all of them,
+    /// and a program that runs simulations in parallel gives each a workspace of one
+    /// thread ([`MovingAverageWorkspace::new`]), as `hdi-study` does.
     ///
     /// # Errors
     /// As [`Simulation::new`].

@@ -2,7 +2,7 @@
 //! [`hdi_slider::Params`], its seed on the surface, the run's responses, and the
 //! study's identity (the full parameters of every run).
 
-use hdi_slider::{Params, Regime, Run, Simulation, regime_index};
+use hdi_slider::{MovingAverageWorkspace, Params, Regime, Run, Simulation, regime_index};
 
 use crate::design::RunSpec;
 use crate::error::StudyError;
@@ -144,8 +144,10 @@ pub fn paper_responses() -> Vec<RunResponse> {
 /// [`Run::trajectory`](hdi_slider::Run::trajectory) is therefore empty. The summary, the
 /// regime changes and the work are those of a run that keeps it, bit for bit.
 ///
-/// Each disk is generated afresh. A generation workspace kept by each worker thread
-/// ([`Simulation::new_with`]) was tried on Table I and left out: its runs differ in
+/// Each disk is generated afresh, on the calling thread alone: the study's threads are
+/// its parallelism ([`Simulation::new`] would generate on every core from each of them,
+/// the same bits on more threads than cores). A generation workspace kept by each
+/// worker thread ([`Simulation::new_with`]) was tried on Table I and left out: its runs differ in
 /// grid shape and filter (V and λ* vary), so it saved no time (161 s of CPU either
 /// way), and what it kept between runs raised the study's peak memory from 197 to
 /// 300 MB (`docs/performance.md`).
@@ -157,7 +159,8 @@ pub fn simulate_run(
     spec: &RunSpec,
     responses: &[RunResponse],
 ) -> Result<Vec<f64>, String> {
-    let sim = Simulation::new(run_params(params, spec)).map_err(|e| e.to_string())?;
+    let sim = Simulation::new_with(run_params(params, spec), &mut MovingAverageWorkspace::new())
+        .map_err(|e| e.to_string())?;
     let run = sim
         .keep_trajectory(false)
         .run()

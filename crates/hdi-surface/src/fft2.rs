@@ -1,11 +1,11 @@
 //! Two-dimensional FFT of a real field on the periodic grid, in place, planned
-//! once per shape, with `rustfft`'s scalar planner along both axes.
+//! once per shape, with `rustfft`'s scalar planner along both axes, on one
+//! thread or several.
 //!
 //! The scalar planner is chosen on purpose: rustfft's default planner picks
 //! AVX, SSE or scalar kernels by the CPU it runs on, and they round
 //! differently in the last bits; the scalar kernels give the same surface, bit
-//! for bit, on every x86-64 machine, whatever its vector units. Nothing here
-//! depends on the thread count either: there is one thread.
+//! for bit, on every x86-64 machine, whatever its vector units.
 //!
 //! # How a real field is transformed
 //!
@@ -17,7 +17,7 @@
 //!   so its bins 0 ..= nx/2 hold it all, and they fit in the row's own nx
 //!   reals: the real DC bin first, for even nx the real Nyquist bin second,
 //!   then the complex bins k = 1 ..= (nx − 1)/2 as (re, im) pairs (see
-//!   [`Fft2::offset`]).
+//!   [`Plans::offset`]).
 //! - **Columns in blocks.** Along Y each half-spectrum column kx ∈ \[0, nx/2\]
 //!   is a complex sequence over the ny rows. A block of columns is gathered
 //!   from the rows into a contiguous buffer, transformed, handed to the
@@ -33,8 +33,21 @@
 //! Transforms are unnormalised, X(k) = Σ_n x_n e^{−2πi k·n/N}, and the
 //! inverse is Σ_k X(k) e^{+2πi k·n/N}: forward then inverse multiplies a
 //! field by nx · ny.
+//!
+//! # Threads, and why they change no bit
+//!
+//! [`Fft2::filter_threaded`] shares each pass among the threads by whole
+//! units of the one-thread pass: row pairs (chunks of an even number of
+//! rows, so that rows are paired as on one thread) and blocks of columns
+//! (the same blocks, handed out whole). Every unit is computed by the same
+//! code on the same numbers whichever thread takes it, and no sum runs
+//! across units, so the field is the same, bit for bit, on any number of
+//! threads. Only the row filler stays on the calling thread, in row order
+//! (a random stream has one order); the other threads transform the rows it
+//! has filled while it fills the next ones.
 
-use std::sync::Arc;
+use std::ops::Range;
+use std::sync::{Arc, Mutex, PoisonError, mpsc};
 
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlannerScalar};
@@ -44,14 +57,51 @@ use rustfft::{Fft, FftPlannerScalar};
 /// two ends, and the block (16 ny values) stays in L2.
 const BLOCK: usize = 16;
 
-/// A planned in-place 2-D transform of an `ny` × `nx` row-major real grid.
-pub(crate) struct Fft2 {
+/// Chunks of rows the row filler hands out, per thread. The other threads
+/// wait for the filler only at the start, for its first chunk, and the
+/// filler's own share starts after its last: 1/32 of the rows each on two
+/// threads. At 4096 × 512 on two threads a chunk is 16 rows, eight
+/// transforms of 4096 points for one message on the channel.
+const CHUNKS_PER_THREAD: usize = 16;
+
+/// The transforms of one grid shape, shared by every thread.
+struct Plans {
     nx: usize,
     ny: usize,
     forward_x: Arc<dyn Fft<f64>>,
     inverse_x: Arc<dyn Fft<f64>>,
     forward_y: Arc<dyn Fft<f64>>,
     inverse_y: Arc<dyn Fft<f64>>,
+}
+
+impl Plans {
+    /// Complex bins of a packed row, k = 1 ..= (nx − 1)/2 (the DC bin and,
+    /// for even nx, the Nyquist bin are real and stored apart).
+    fn complex_bins(&self) -> usize {
+        (self.nx - 1) / 2
+    }
+
+    /// Index in a packed row of its first complex bin: 1 for odd nx, 2 for
+    /// even (after the DC bin, and the Nyquist bin too).
+    fn first(&self) -> usize {
+        self.nx - 2 * self.complex_bins()
+    }
+
+    /// Index in a packed row of the real part of complex bin k ≥ 1 (its
+    /// imaginary part follows).
+    fn offset(&self, k: usize) -> usize {
+        self.first() + 2 * (k - 1)
+    }
+
+    /// Blocks of the column pass: block `b` holds complex bins
+    /// `1 + b * BLOCK ..` up to `bins`.
+    fn blocks(&self) -> usize {
+        self.complex_bins().div_ceil(BLOCK)
+    }
+}
+
+/// The work arrays of one thread.
+struct Buffers {
     /// One complex row (two real rows packed), nx, and its transform: the
     /// transforms run out of place (in place, rustfft would copy the
     /// buffer to scratch and back).
@@ -64,123 +114,78 @@ pub(crate) struct Fft2 {
     scratch: Vec<Complex<f64>>,
 }
 
+impl Buffers {
+    fn new(plans: &Plans) -> Buffers {
+        let scratch_len = [
+            &plans.forward_x,
+            &plans.inverse_x,
+            &plans.forward_y,
+            &plans.inverse_y,
+        ]
+        .iter()
+        .map(|f| f.get_outofplace_scratch_len())
+        .max()
+        .unwrap_or(0);
+        Buffers {
+            row: vec![Complex::default(); plans.nx],
+            row_out: vec![Complex::default(); plans.nx],
+            columns: vec![Complex::default(); BLOCK * plans.ny],
+            columns_out: vec![Complex::default(); BLOCK * plans.ny],
+            scratch: vec![Complex::default(); scratch_len],
+        }
+    }
+}
+
+/// A planned in-place 2-D transform of an `ny` × `nx` row-major real grid,
+/// with the work arrays of each of its threads.
+pub(crate) struct Fft2 {
+    plans: Plans,
+    /// The calling thread's work arrays.
+    own: Buffers,
+    /// Those of the other threads of [`filter_threaded`](Self::filter_threaded),
+    /// made on first use.
+    helpers: Vec<Buffers>,
+}
+
 impl Fft2 {
     /// Plans the transforms of an `ny` × `nx` grid (both ≥ 1).
     pub(crate) fn new(nx: usize, ny: usize) -> Fft2 {
         let mut planner = FftPlannerScalar::<f64>::new();
-        let forward_x = planner.plan_fft_forward(nx);
-        let inverse_x = planner.plan_fft_inverse(nx);
-        let forward_y = planner.plan_fft_forward(ny);
-        let inverse_y = planner.plan_fft_inverse(ny);
-        let scratch_len = [&forward_x, &inverse_x, &forward_y, &inverse_y]
-            .iter()
-            .map(|f| f.get_outofplace_scratch_len())
-            .max()
-            .unwrap_or(0);
-        Fft2 {
+        let plans = Plans {
             nx,
             ny,
-            forward_x,
-            inverse_x,
-            forward_y,
-            inverse_y,
-            row: vec![Complex::default(); nx],
-            row_out: vec![Complex::default(); nx],
-            columns: vec![Complex::default(); BLOCK * ny],
-            columns_out: vec![Complex::default(); BLOCK * ny],
-            scratch: vec![Complex::default(); scratch_len],
+            forward_x: planner.plan_fft_forward(nx),
+            inverse_x: planner.plan_fft_inverse(nx),
+            forward_y: planner.plan_fft_forward(ny),
+            inverse_y: planner.plan_fft_inverse(ny),
+        };
+        Fft2 {
+            own: Buffers::new(&plans),
+            plans,
+            helpers: Vec::new(),
         }
     }
 
     /// The grid's shape (nx, ny).
     pub(crate) fn shape(&self) -> (usize, usize) {
-        (self.nx, self.ny)
-    }
-
-    /// Complex bins of a packed row, k = 1 ..= (nx − 1)/2 (the DC bin and,
-    /// for even nx, the Nyquist bin are real and stored apart).
-    fn complex_bins(&self) -> usize {
-        (self.nx - 1) / 2
-    }
-
-    /// Index in a packed row of the real part of complex bin k ≥ 1 (its
-    /// imaginary part follows): after the DC bin, and after the Nyquist bin
-    /// too for even nx.
-    fn offset(&self, k: usize) -> usize {
-        let first = self.nx - 2 * self.complex_bins();
-        first + 2 * (k - 1)
+        (self.plans.nx, self.plans.ny)
     }
 
     /// Replaces each row of `field` by its packed half spectrum, two rows a
     /// transform. `fill` is called on every row, in order, just before its
     /// transform: it may write the row's values (a generator filling the
     /// grid as it goes) or leave the row as it is.
-    pub(crate) fn rows_forward(&mut self, field: &mut [f64], mut fill: impl FnMut(&mut [f64])) {
-        let nx = self.nx;
-        debug_assert_eq!(field.len(), nx * self.ny);
-        let mut pairs = field.chunks_exact_mut(2 * nx);
-        for pair in &mut pairs {
-            let (a, b) = pair.split_at_mut(nx);
-            fill(a);
-            fill(b);
-            for ((z, &x), &y) in self.row.iter_mut().zip(a.iter()).zip(b.iter()) {
-                *z = Complex::new(x, y);
-            }
-            self.forward_x.process_outofplace_with_scratch(
-                &mut self.row,
-                &mut self.row_out,
-                &mut self.scratch,
-            );
-            pack_pair(&self.row_out, a, Some(b), self.nx - 2 * self.complex_bins());
-        }
-        let last = pairs.into_remainder();
-        if !last.is_empty() {
-            fill(last);
-            for (z, &x) in self.row.iter_mut().zip(last.iter()) {
-                *z = Complex::new(x, 0.0);
-            }
-            self.forward_x.process_outofplace_with_scratch(
-                &mut self.row,
-                &mut self.row_out,
-                &mut self.scratch,
-            );
-            pack_pair(&self.row_out, last, None, self.nx - 2 * self.complex_bins());
-        }
+    pub(crate) fn rows_forward(&mut self, field: &mut [f64], fill: impl FnMut(&mut [f64])) {
+        debug_assert_eq!(field.len(), self.plans.nx * self.plans.ny);
+        rows_forward(&self.plans, &mut self.own, field, fill);
     }
 
     /// The inverse of [`rows_forward`](Self::rows_forward): each packed half
     /// spectrum row of `field` becomes the real row it is the spectrum of
     /// (times nx), two rows a transform.
     pub(crate) fn rows_inverse(&mut self, field: &mut [f64]) {
-        let nx = self.nx;
-        debug_assert_eq!(field.len(), nx * self.ny);
-        let first = self.nx - 2 * self.complex_bins();
-        let mut pairs = field.chunks_exact_mut(2 * nx);
-        for pair in &mut pairs {
-            let (a, b) = pair.split_at_mut(nx);
-            unpack_pair(&mut self.row, a, Some(b), first);
-            self.inverse_x.process_outofplace_with_scratch(
-                &mut self.row,
-                &mut self.row_out,
-                &mut self.scratch,
-            );
-            for ((z, x), y) in self.row_out.iter().zip(a.iter_mut()).zip(b.iter_mut()) {
-                *x = z.re;
-                *y = z.im;
-            }
-        }
-        let last = pairs.into_remainder();
-        if !last.is_empty() {
-            unpack_pair(&mut self.row, last, None, first);
-            self.inverse_x.process_outofplace_with_scratch(
-                &mut self.row,
-                &mut self.row_out,
-                &mut self.scratch,
-            );
-            for (z, x) in self.row_out.iter().zip(last.iter_mut()) {
-                *x = z.re;
-            }
-        }
+        debug_assert_eq!(field.len(), self.plans.nx * self.plans.ny);
+        rows_inverse(&self.plans, &mut self.own, field);
     }
 
     /// Transforms every half-spectrum column of the packed rows along Y,
@@ -193,74 +198,17 @@ impl Fft2 {
         write_back: bool,
         mut op: impl FnMut(usize, &mut [Complex<f64>]),
     ) {
-        let (nx, ny) = (self.nx, self.ny);
-        let bins = self.complex_bins();
-        // The DC column, then the complex ones in blocks, then the Nyquist
-        // column (even nx): kx in increasing order.
-        self.real_column(field, 0, 0, write_back, &mut op);
-        let mut k0 = 1;
-        while k0 <= bins {
-            let width = BLOCK.min(bins + 1 - k0);
-            let start = self.offset(k0);
-            let block = &mut self.columns[..width * ny];
-            let spectrum = &mut self.columns_out[..width * ny];
-            for (j, row) in field.chunks_exact(nx).enumerate() {
-                let src = &row[start..start + 2 * width];
-                for (c, pair) in src.chunks_exact(2).enumerate() {
-                    block[c * ny + j] = Complex::new(pair[0], pair[1]);
-                }
-            }
-            self.forward_y
-                .process_outofplace_with_scratch(block, spectrum, &mut self.scratch);
-            for (c, column) in spectrum.chunks_exact_mut(ny).enumerate() {
-                op(k0 + c, column);
-            }
-            if write_back {
-                self.inverse_y
-                    .process_outofplace_with_scratch(spectrum, block, &mut self.scratch);
-                for (j, row) in field.chunks_exact_mut(nx).enumerate() {
-                    let dst = &mut row[start..start + 2 * width];
-                    for (c, pair) in dst.chunks_exact_mut(2).enumerate() {
-                        let z = block[c * ny + j];
-                        pair[0] = z.re;
-                        pair[1] = z.im;
-                    }
-                }
-            }
-            k0 += width;
-        }
-        if nx.is_multiple_of(2) && nx > 1 {
-            self.real_column(field, 1, nx / 2, write_back, &mut op);
-        }
-    }
-
-    /// The column pass of the real column stored at index `at` of each
-    /// packed row, bin `kx` (0 or nx/2).
-    fn real_column(
-        &mut self,
-        field: &mut [f64],
-        at: usize,
-        kx: usize,
-        write_back: bool,
-        op: &mut impl FnMut(usize, &mut [Complex<f64>]),
-    ) {
-        let (nx, ny) = (self.nx, self.ny);
-        let column = &mut self.columns[..ny];
-        let spectrum = &mut self.columns_out[..ny];
-        for (z, row) in column.iter_mut().zip(field.chunks_exact(nx)) {
-            *z = Complex::new(row[at], 0.0);
-        }
-        self.forward_y
-            .process_outofplace_with_scratch(column, spectrum, &mut self.scratch);
-        op(kx, spectrum);
-        if write_back {
-            self.inverse_y
-                .process_outofplace_with_scratch(spectrum, column, &mut self.scratch);
-            // The column is real after the inverse, up to rounding.
-            for (z, row) in column.iter().zip(field.chunks_exact_mut(nx)) {
-                row[at] = z.re;
-            }
-        }
+        let mut rows: Vec<&mut [f64]> = field.chunks_exact_mut(self.plans.nx).collect();
+        let blocks = 0..self.plans.blocks();
+        column_segment(
+            &self.plans,
+            &mut self.own,
+            &mut rows,
+            0,
+            blocks,
+            write_back,
+            &mut op,
+        );
     }
 
     /// Filters a real field in its own storage: forward transform (rows
@@ -283,6 +231,37 @@ impl Fft2 {
         self.rows_inverse(field);
     }
 
+    /// [`filter`](Self::filter) on `threads` threads (the calling one and
+    /// `threads − 1` scoped others), with the same result bit for bit (see
+    /// the module's notes). `fill` runs on the calling thread, row by row
+    /// in order; `op` on any thread, each column once, in no set order.
+    pub(crate) fn filter_threaded(
+        &mut self,
+        field: &mut [f64],
+        threads: usize,
+        fill: impl FnMut(&mut [f64]),
+        op: impl Fn(usize, &mut [Complex<f64>]) + Sync,
+    ) {
+        let (nx, ny) = (self.plans.nx, self.plans.ny);
+        debug_assert_eq!(field.len(), nx * ny);
+        // Each thread needs a row pair and a block of columns to take.
+        let threads = threads
+            .clamp(1, (ny / 2).max(1))
+            .min(self.plans.blocks().max(1));
+        if threads == 1 {
+            self.filter(field, fill, op);
+            return;
+        }
+        while self.helpers.len() < threads - 1 {
+            self.helpers.push(Buffers::new(&self.plans));
+        }
+        let plans = &self.plans;
+        let (own, helpers) = (&mut self.own, &mut self.helpers[..threads - 1]);
+        rows_forward_threaded(plans, own, helpers, field, fill);
+        columns_threaded(plans, own, helpers, field, &op);
+        rows_inverse_threaded(plans, own, helpers, field);
+    }
+
     /// Calls `visit(kx, column)` on the spectrum of `field`, column by
     /// column, kx = 0 ..= nx/2 in order (bins ky ∈ [0, ny), unnormalised);
     /// the field is left holding its row spectra.
@@ -298,15 +277,316 @@ impl Fft2 {
     /// Forward transforms along X of the complex rows of `input` (each nx
     /// long) into `output`; `input` is left garbage.
     pub(crate) fn forward_x(&mut self, input: &mut [Complex<f64>], output: &mut [Complex<f64>]) {
-        self.forward_x
-            .process_outofplace_with_scratch(input, output, &mut self.scratch);
+        self.plans
+            .forward_x
+            .process_outofplace_with_scratch(input, output, &mut self.own.scratch);
     }
 
     /// Forward transforms along Y of the complex columns of `input` (each
     /// ny long, contiguous) into `output`; `input` is left garbage.
     pub(crate) fn forward_y(&mut self, input: &mut [Complex<f64>], output: &mut [Complex<f64>]) {
-        self.forward_y
-            .process_outofplace_with_scratch(input, output, &mut self.scratch);
+        self.plans
+            .forward_y
+            .process_outofplace_with_scratch(input, output, &mut self.own.scratch);
+    }
+}
+
+/// The row pass forward of [`Fft2::filter_threaded`] on the calling thread
+/// and one more for each of `helpers`: the filler fills chunks of an even
+/// number of rows in order and sends each to whichever thread is free; once
+/// it has filled the last, the calling thread transforms chunks too.
+fn rows_forward_threaded(
+    plans: &Plans,
+    own: &mut Buffers,
+    helpers: &mut [Buffers],
+    field: &mut [f64],
+    mut fill: impl FnMut(&mut [f64]),
+) {
+    let (nx, ny) = (plans.nx, plans.ny);
+    let threads = helpers.len() + 1;
+    let chunk_rows = (ny / (CHUNKS_PER_THREAD * threads))
+        .max(1)
+        .next_multiple_of(2);
+    let (send, receive) = mpsc::channel::<&mut [f64]>();
+    let receive = Mutex::new(receive);
+    let take = || {
+        receive
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .recv()
+            .ok()
+    };
+    std::thread::scope(|scope| {
+        for buffers in helpers.iter_mut() {
+            let take = &take;
+            scope.spawn(move || {
+                while let Some(chunk) = take() {
+                    rows_forward(plans, buffers, chunk, |_| {});
+                }
+            });
+        }
+        for chunk in field.chunks_mut(chunk_rows * nx) {
+            chunk.chunks_exact_mut(nx).for_each(&mut fill);
+            // The receiver lives until this function returns: the send cannot fail.
+            send.send(chunk).ok();
+        }
+        drop(send);
+        while let Some(chunk) = take() {
+            rows_forward(plans, own, chunk, |_| {});
+        }
+    });
+}
+
+/// The column pass of [`Fft2::filter_threaded`]: contiguous runs of whole
+/// blocks, one run a thread, each thread given its part of every row; the
+/// first takes the real columns too (packed indices 0 and, for even nx, 1).
+fn columns_threaded(
+    plans: &Plans,
+    own: &mut Buffers,
+    helpers: &mut [Buffers],
+    field: &mut [f64],
+    op: &(impl Fn(usize, &mut [Complex<f64>]) + Sync),
+) {
+    let (nx, ny) = (plans.nx, plans.ny);
+    let threads = helpers.len() + 1;
+    let blocks = plans.blocks();
+    let runs: Vec<Range<usize>> = (0..threads)
+        .map(|t| t * blocks / threads..(t + 1) * blocks / threads)
+        .collect();
+    let starts: Vec<usize> = runs
+        .iter()
+        .enumerate()
+        .map(|(t, run)| {
+            if t == 0 {
+                0
+            } else {
+                plans.offset(1 + run.start * BLOCK)
+            }
+        })
+        .collect();
+    let mut parts: Vec<Vec<&mut [f64]>> = (0..threads).map(|_| Vec::with_capacity(ny)).collect();
+    for row in field.chunks_exact_mut(nx) {
+        let mut rest = row;
+        for t in 0..threads - 1 {
+            let (part, tail) = rest.split_at_mut(starts[t + 1] - starts[t]);
+            parts[t].push(part);
+            rest = tail;
+        }
+        parts[threads - 1].push(rest);
+    }
+    std::thread::scope(|scope| {
+        let mut work = parts.iter_mut().zip(runs).zip(&starts);
+        let ((own_rows, own_run), &own_start) = work.next().expect("threads ≥ 2");
+        for (((rows, run), &start), buffers) in work.zip(helpers.iter_mut()) {
+            scope.spawn(move || {
+                column_segment(plans, buffers, rows, start, run, true, &mut |kx, c| {
+                    op(kx, c);
+                });
+            });
+        }
+        column_segment(
+            plans,
+            own,
+            own_rows,
+            own_start,
+            own_run,
+            true,
+            &mut |kx, c| {
+                op(kx, c);
+            },
+        );
+    });
+}
+
+/// The row pass back of [`Fft2::filter_threaded`]: contiguous runs of row
+/// pairs, one run a thread.
+fn rows_inverse_threaded(
+    plans: &Plans,
+    own: &mut Buffers,
+    helpers: &mut [Buffers],
+    field: &mut [f64],
+) {
+    let (nx, ny) = (plans.nx, plans.ny);
+    let threads = helpers.len() + 1;
+    let pairs = ny.div_ceil(2);
+    let mut parts = Vec::with_capacity(threads);
+    let mut rest = field;
+    let mut taken = 0;
+    for t in 0..threads {
+        let end = (t + 1) * pairs / threads;
+        let rows = (2 * end).min(ny) - 2 * taken;
+        let (part, tail) = rest.split_at_mut(rows * nx);
+        parts.push(part);
+        rest = tail;
+        taken = end;
+    }
+    std::thread::scope(|scope| {
+        let mut parts = parts.into_iter();
+        let own_part = parts.next().expect("threads ≥ 2");
+        for (part, buffers) in parts.zip(helpers.iter_mut()) {
+            scope.spawn(move || rows_inverse(plans, buffers, part));
+        }
+        rows_inverse(plans, own, own_part);
+    });
+}
+
+/// [`Fft2::rows_forward`] on the whole rows of `field` (any number of them;
+/// an even number but at the grid's end, so that rows pair as on one thread).
+fn rows_forward(
+    plans: &Plans,
+    buf: &mut Buffers,
+    field: &mut [f64],
+    mut fill: impl FnMut(&mut [f64]),
+) {
+    let nx = plans.nx;
+    let first = plans.first();
+    let mut pairs = field.chunks_exact_mut(2 * nx);
+    for pair in &mut pairs {
+        let (a, b) = pair.split_at_mut(nx);
+        fill(a);
+        fill(b);
+        for ((z, &x), &y) in buf.row.iter_mut().zip(a.iter()).zip(b.iter()) {
+            *z = Complex::new(x, y);
+        }
+        plans.forward_x.process_outofplace_with_scratch(
+            &mut buf.row,
+            &mut buf.row_out,
+            &mut buf.scratch,
+        );
+        pack_pair(&buf.row_out, a, Some(b), first);
+    }
+    let last = pairs.into_remainder();
+    if !last.is_empty() {
+        fill(last);
+        for (z, &x) in buf.row.iter_mut().zip(last.iter()) {
+            *z = Complex::new(x, 0.0);
+        }
+        plans.forward_x.process_outofplace_with_scratch(
+            &mut buf.row,
+            &mut buf.row_out,
+            &mut buf.scratch,
+        );
+        pack_pair(&buf.row_out, last, None, first);
+    }
+}
+
+/// [`Fft2::rows_inverse`] on the whole rows of `field`, paired as
+/// [`rows_forward`] pairs them.
+fn rows_inverse(plans: &Plans, buf: &mut Buffers, field: &mut [f64]) {
+    let nx = plans.nx;
+    let first = plans.first();
+    let mut pairs = field.chunks_exact_mut(2 * nx);
+    for pair in &mut pairs {
+        let (a, b) = pair.split_at_mut(nx);
+        unpack_pair(&mut buf.row, a, Some(b), first);
+        plans.inverse_x.process_outofplace_with_scratch(
+            &mut buf.row,
+            &mut buf.row_out,
+            &mut buf.scratch,
+        );
+        for ((z, x), y) in buf.row_out.iter().zip(a.iter_mut()).zip(b.iter_mut()) {
+            *x = z.re;
+            *y = z.im;
+        }
+    }
+    let last = pairs.into_remainder();
+    if !last.is_empty() {
+        unpack_pair(&mut buf.row, last, None, first);
+        plans.inverse_x.process_outofplace_with_scratch(
+            &mut buf.row,
+            &mut buf.row_out,
+            &mut buf.scratch,
+        );
+        for (z, x) in buf.row_out.iter().zip(last.iter_mut()) {
+            *x = z.re;
+        }
+    }
+}
+
+/// The column pass ([`Fft2::columns`]) of the column blocks `blocks` over
+/// `rows`, the part of each packed row that starts at packed index `start`
+/// (0: the part holds the real columns too, which it then does first and
+/// last, DC and Nyquist, so that kx runs in increasing order).
+fn column_segment(
+    plans: &Plans,
+    buf: &mut Buffers,
+    rows: &mut [&mut [f64]],
+    start: usize,
+    blocks: Range<usize>,
+    write_back: bool,
+    op: &mut impl FnMut(usize, &mut [Complex<f64>]),
+) {
+    let (nx, ny) = (plans.nx, plans.ny);
+    let bins = plans.complex_bins();
+    if start == 0 {
+        real_column(plans, buf, rows, 0, 0, write_back, op);
+    }
+    for b in blocks {
+        let k0 = 1 + b * BLOCK;
+        let width = BLOCK.min(bins + 1 - k0);
+        let at = plans.offset(k0) - start;
+        let block = &mut buf.columns[..width * ny];
+        let spectrum = &mut buf.columns_out[..width * ny];
+        for (j, row) in rows.iter().enumerate() {
+            let src = &row[at..at + 2 * width];
+            for (c, pair) in src.chunks_exact(2).enumerate() {
+                block[c * ny + j] = Complex::new(pair[0], pair[1]);
+            }
+        }
+        plans
+            .forward_y
+            .process_outofplace_with_scratch(block, spectrum, &mut buf.scratch);
+        for (c, column) in spectrum.chunks_exact_mut(ny).enumerate() {
+            op(k0 + c, column);
+        }
+        if write_back {
+            plans
+                .inverse_y
+                .process_outofplace_with_scratch(spectrum, block, &mut buf.scratch);
+            for (j, row) in rows.iter_mut().enumerate() {
+                let dst = &mut row[at..at + 2 * width];
+                for (c, pair) in dst.chunks_exact_mut(2).enumerate() {
+                    let z = block[c * ny + j];
+                    pair[0] = z.re;
+                    pair[1] = z.im;
+                }
+            }
+        }
+    }
+    if start == 0 && nx.is_multiple_of(2) && nx > 1 {
+        real_column(plans, buf, rows, 1, nx / 2, write_back, op);
+    }
+}
+
+/// The column pass of the real column stored at index `at` of each packed
+/// row, bin `kx` (0 or nx/2).
+fn real_column(
+    plans: &Plans,
+    buf: &mut Buffers,
+    rows: &mut [&mut [f64]],
+    at: usize,
+    kx: usize,
+    write_back: bool,
+    op: &mut impl FnMut(usize, &mut [Complex<f64>]),
+) {
+    let ny = plans.ny;
+    let column = &mut buf.columns[..ny];
+    let spectrum = &mut buf.columns_out[..ny];
+    for (z, row) in column.iter_mut().zip(rows.iter()) {
+        *z = Complex::new(row[at], 0.0);
+    }
+    plans
+        .forward_y
+        .process_outofplace_with_scratch(column, spectrum, &mut buf.scratch);
+    op(kx, spectrum);
+    if write_back {
+        plans
+            .inverse_y
+            .process_outofplace_with_scratch(spectrum, column, &mut buf.scratch);
+        // The column is real after the inverse, up to rounding.
+        for (z, row) in column.iter().zip(rows.iter_mut()) {
+            row[at] = z.re;
+        }
     }
 }
 
@@ -477,6 +757,49 @@ mod tests {
         let n = (nx * ny) as f64;
         for (k, v) in work.iter().enumerate() {
             assert!((v / n - k as f64).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn threads_change_no_bit() {
+        // Shapes with one column block and with several (bins > 16 from
+        // nx = 35), odd and even row counts, a grid of one row pair.
+        let shapes = SHAPES
+            .into_iter()
+            .chain([(129, 50), (200, 31), (64, 2), (35, 3), (301, 17)]);
+        for (nx, ny) in shapes {
+            let shift = |kx: usize, column: &mut [Complex<f64>]| {
+                for (ky, x) in column.iter_mut().enumerate() {
+                    let phase = -std::f64::consts::TAU
+                        * (kx as f64 / nx as f64 + (2 * ky) as f64 / ny as f64);
+                    *x *= Complex::from_polar(1.0 + kx as f64, phase);
+                }
+            };
+            // A filler that depends on the order of its calls.
+            let counter = || {
+                let mut next = 0.0_f64;
+                move |row: &mut [f64]| {
+                    for x in row {
+                        *x = (next * 0.37).sin();
+                        next += 1.0;
+                    }
+                }
+            };
+            let mut one = vec![0.0; nx * ny];
+            Fft2::new(nx, ny).filter(&mut one, counter(), shift);
+            for threads in [2, 3, 4, 7] {
+                let mut fft = Fft2::new(nx, ny);
+                // Twice in one workspace: the helpers' buffers are reused.
+                for _ in 0..2 {
+                    let mut many = vec![f64::NAN; nx * ny];
+                    fft.filter_threaded(&mut many, threads, counter(), shift);
+                    let same = one
+                        .iter()
+                        .zip(&many)
+                        .all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same, "{nx}x{ny} on {threads} threads");
+                }
+            }
         }
     }
 

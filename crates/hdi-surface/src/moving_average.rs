@@ -6,6 +6,7 @@ use rand_chacha::rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
 use std::fmt;
+use std::num::NonZeroUsize;
 
 use rustfft::num_complex::Complex;
 
@@ -127,13 +128,18 @@ impl MovingAverage {
         // there, it is never copied.
         let mut storage = vec![0.0; storage_len(nx, ny)?];
         let heights = heights_in(&mut storage, nx, ny);
-        let (fft, amplitude) = workspace.prepare(self);
         let half_y = ny / 2 + 1;
 
         // η row by row into the grid as the row transforms reach it, then
-        // each half-spectrum column times √S, then back (model.md §4).
+        // each half-spectrum column times √S, then back (model.md §4). On
+        // several threads, a filter that must be built is built beside the
+        // noise, which is then drawn whole before the transforms.
+        let threads = workspace.threads.get();
         let mut fill = noise(seed);
-        fft.filter(heights, &mut fill, |kx, column| {
+        let mut draw = || heights.chunks_exact_mut(nx).for_each(&mut fill);
+        let beside: Option<&mut dyn FnMut()> = (threads > 1).then_some(&mut draw);
+        let (fft, amplitude, drawn) = workspace.prepare(self, beside);
+        let filter = |kx: usize, column: &mut [Complex<f64>]| {
             // √S is even in ky: bin ky and bin ny − ky share a value.
             let a = &amplitude[kx * half_y..(kx + 1) * half_y];
             let (low, high) = column.split_at_mut(half_y);
@@ -145,7 +151,12 @@ impl MovingAverage {
             for (x, &a) in high.iter_mut().zip(mirrored.iter().rev()) {
                 *x *= a;
             }
-        });
+        };
+        if drawn {
+            fft.filter_threaded(heights, threads, |_| {}, filter);
+        } else {
+            fft.filter_threaded(heights, threads, fill, filter);
+        }
         normalise(heights, self.rms);
         Surface::from_nodes(
             nx,
@@ -269,23 +280,68 @@ impl MovingAverage {
 /// whatever the workspace held before. It is `Send`, so each thread of a
 /// study can own one. It holds √S on a quadrant, (nx/2 + 1)(ny/2 + 1)
 /// values (4.2 MB at 4096 × 512), and a few rows and columns of work space.
-#[derive(Default)]
+///
+/// It generates on one thread unless told otherwise
+/// ([`with_threads`](Self::with_threads)): the transforms of a surface can be
+/// shared among threads with the same result, bit for bit, on any number of
+/// them.
 pub struct MovingAverageWorkspace {
     fft: Option<Fft2>,
     /// The generator the filter was built for, and its √S (see
     /// `MovingAverage::amplitude`).
     filter: Option<(MovingAverage, Vec<f64>)>,
+    /// Threads of each generation, the calling one included.
+    threads: NonZeroUsize,
+}
+
+impl Default for MovingAverageWorkspace {
+    fn default() -> Self {
+        MovingAverageWorkspace {
+            fft: None,
+            filter: None,
+            threads: NonZeroUsize::MIN,
+        }
+    }
 }
 
 impl MovingAverageWorkspace {
-    /// An empty workspace.
+    /// An empty workspace that generates on one thread.
     #[must_use]
     pub fn new() -> MovingAverageWorkspace {
         MovingAverageWorkspace::default()
     }
 
-    /// The plans for `generator`'s grid and its filter, reused or rebuilt.
-    fn prepare(&mut self, generator: &MovingAverage) -> (&mut Fft2, &[f64]) {
+    /// This workspace, generating on `threads` threads: the calling one and
+    /// `threads − 1` others, started for each surface and joined before it is
+    /// returned. The surface is the same, bit for bit, on any number: the row
+    /// and column transforms are shared out whole, and the random stream is
+    /// drawn on the calling thread in its one order while the others transform
+    /// the rows already drawn. Fewer threads are used on a grid too small to
+    /// share (fewer than two rows or one block of 16 columns a thread).
+    ///
+    /// What two threads save is measured in `docs/performance.md`. A study,
+    /// whose runs already fill the cores, generates each surface on one.
+    #[must_use]
+    pub fn with_threads(mut self, threads: NonZeroUsize) -> MovingAverageWorkspace {
+        self.threads = threads;
+        self
+    }
+
+    /// The threads of each generation.
+    #[must_use]
+    pub fn threads(&self) -> NonZeroUsize {
+        self.threads
+    }
+
+    /// The plans for `generator`'s grid and its filter, reused or rebuilt, and
+    /// whether `beside` ran. When the filter must be built and `beside` is
+    /// given, the filter is built on a second thread while `beside` runs on
+    /// this one (a generation on several threads draws its noise so).
+    fn prepare(
+        &mut self,
+        generator: &MovingAverage,
+        beside: Option<&mut dyn FnMut()>,
+    ) -> (&mut Fft2, &[f64], bool) {
         let shape = (generator.nx, generator.ny);
         if self.fft.as_ref().map(Fft2::shape) != Some(shape) {
             self.fft = None;
@@ -298,10 +354,23 @@ impl MovingAverageWorkspace {
         {
             self.filter = None;
         }
-        let (_, amplitude) = self
-            .filter
-            .get_or_insert_with(|| (*generator, generator.amplitude(fft)));
-        (fft, amplitude)
+        let mut ran = false;
+        if self.filter.is_none() {
+            let amplitude = match beside {
+                Some(beside) => std::thread::scope(|scope| {
+                    let filter = scope.spawn(|| generator.amplitude(fft));
+                    beside();
+                    ran = true;
+                    filter
+                        .join()
+                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+                }),
+                None => generator.amplitude(fft),
+            };
+            self.filter = Some((*generator, amplitude));
+        }
+        let (_, amplitude) = self.filter.as_ref().expect("the filter was just set");
+        (fft, amplitude, ran)
     }
 }
 
@@ -310,6 +379,7 @@ impl fmt::Debug for MovingAverageWorkspace {
         f.debug_struct("MovingAverageWorkspace")
             .field("shape", &self.fft.as_ref().map(Fft2::shape))
             .field("filter_for", &self.filter.as_ref().map(|(p, _)| p))
+            .field("threads", &self.threads)
             .finish()
     }
 }
@@ -549,6 +619,27 @@ mod tests {
                 "{nx}x{ny} {acf:?}: {:e} σ",
                 worst / g.rms
             );
+        }
+    }
+
+    #[test]
+    fn a_surface_has_the_same_bits_on_any_number_of_threads() {
+        // 300 × 40: 9 column blocks and 20 row pairs to share out (λ* = 2, so
+        // that the grid spans the window).
+        let g = MovingAverage {
+            nx: 300,
+            ny: 40,
+            lambda_star: 2.0,
+            ..MovingAverage::default()
+        };
+        let one = g.generate(7).unwrap();
+        for threads in [2, 3, 8] {
+            let threads = NonZeroUsize::new(threads).unwrap();
+            let mut workspace = MovingAverageWorkspace::new().with_threads(threads);
+            let many = g.generate_with(7, &mut workspace).unwrap();
+            assert_eq!(workspace.threads(), threads);
+            let bits = |s: &Surface| s.heights().iter().map(|h| h.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&one), bits(&many), "{threads} threads");
         }
     }
 
