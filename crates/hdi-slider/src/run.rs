@@ -70,7 +70,7 @@ pub struct Simulation {
 
 impl Simulation {
     /// Validates the parameters and builds their disk (generating a random surface, on
-    /// as many threads as the machine has cores: [`build_disk`]).
+    /// as many threads as the machine has cores: [`build_disk`](crate::build_disk)).
     ///
     /// # Errors
     /// [`SliderError`] naming a bad parameter, or a surface that cannot be built.
