@@ -6,7 +6,8 @@
 //! quoted; lists and dicts as inline arrays and tables) and is laid over the current
 //! set by `hdi::config::load_over`, the command line's own reader: the same checks, the
 //! same one-line messages (less their `--set KEY=VALUE: ` origin, which a Python user
-//! did not type).
+//! did not type). A value is read back by `hdi::config::get`, whose key parser is the
+//! one of `--set`.
 
 use std::path::PathBuf;
 
@@ -25,38 +26,6 @@ use crate::errors::{Kind, config_err, err};
 pub struct PyParams {
     /// The Rust parameter set.
     pub inner: Params,
-}
-
-/// One step into a TOML document: a table key or an array index.
-enum Step {
-    Key(String),
-    Index(usize),
-}
-
-/// A dotted key with optional indices (`slider.pads[0].x`), as the config reader parses
-/// it.
-fn parse_path(key: &str) -> Option<Vec<Step>> {
-    let mut path = Vec::new();
-    for part in key.trim().split('.') {
-        let (name, mut rest) = match part.find('[') {
-            Some(i) => (&part[..i], &part[i..]),
-            None => (part, ""),
-        };
-        if name.is_empty() {
-            return None;
-        }
-        path.push(Step::Key(name.to_owned()));
-        while !rest.is_empty() {
-            let close = rest.find(']')?;
-            let index = rest.get(1..close)?.trim().parse().ok()?;
-            path.push(Step::Index(index));
-            rest = &rest[close + 1..];
-            if !rest.is_empty() && !rest.starts_with('[') {
-                return None;
-            }
-        }
-    }
-    Some(path)
 }
 
 /// The parameters as a TOML table (unset optional keys absent; a seed above 2^63 − 1
@@ -96,40 +65,19 @@ fn find_key(section: &str, name: &str) -> Option<&'static config::Key> {
         .find(|k| k.section == section && k.name == name)
 }
 
-/// The command line's error for an unknown `key`: its reader's own message, from a
-/// trial `KEY=0` laid over `params`.
+/// The command line's error for an unknown `key`: the message of the key parser that
+/// `--set` and `hdi::config::get` share.
 fn unknown_key(params: &Params, key: &str) -> PyErr {
-    let arg = format!("{key}=0");
-    match load_over(params, None, std::slice::from_ref(&arg), &[]) {
-        Err(e @ config::ConfigError::UnknownKey { .. }) => config_err(&e, &[arg]),
-        _ => err(Kind::UnknownKey, format!("unknown key {key}")),
+    match config::get(params, key) {
+        Err(e) => config_err(&e, &[]),
+        Ok(_) => err(Kind::UnknownKey, format!("unknown key {key}")),
     }
 }
 
-/// The value at `key`, `None` for an optional key left unset.
+/// The value at `key` (by `hdi::config::get`, the parser of `--set`), `None` for an
+/// optional key left unset.
 fn get_value(params: &Params, key: &str) -> PyResult<Option<toml::Value>> {
-    let known = |path: &[Step]| match path {
-        [Step::Key(s), Step::Key(n), ..] => find_key(s, n).is_some(),
-        _ => false,
-    };
-    let Some(path) = parse_path(key).filter(|p| known(p)) else {
-        return Err(unknown_key(params, key));
-    };
-    let mut here = toml::Value::Table(table_of(params)?);
-    for (depth, step) in path.iter().enumerate() {
-        let next = match (&here, step) {
-            (toml::Value::Table(t), Step::Key(k)) => t.get(k),
-            (toml::Value::Array(a), Step::Index(i)) => a.get(*i),
-            _ => None,
-        };
-        match next {
-            Some(v) => here = v.clone(),
-            // An optional key that is unset: known, and no deeper path asked.
-            None if depth == 1 && path.len() == 2 => return Ok(None),
-            None => return Err(unknown_key(params, key)),
-        }
-    }
-    Ok(Some(here))
+    config::get(params, key).map_err(|e| config_err(&e, &[]))
 }
 
 /// A TOML value as a Python object: float, int, bool, str, list, dict.

@@ -201,38 +201,116 @@ fn put_at(
         *here = new;
         return Ok(());
     };
-    match (here, step) {
+    match (&mut *here, step) {
         (toml::Value::Table(t), Step::Key(k)) => {
             if rest.is_empty() && (depth < 2 || t.contains_key(k)) {
                 t.insert(k.clone(), new);
                 return Ok(());
             }
-            let names = t.keys().cloned().collect::<Vec<_>>().join(", ");
-            match t.get_mut(k) {
-                Some(v) => put_at(v, rest, depth + 1, new),
-                None => Err(format!("one of {names}")),
+            if let Some(v) = t.get_mut(k) {
+                return put_at(v, rest, depth + 1, new);
             }
         }
         (toml::Value::Array(a), Step::Index(i)) => {
-            let n = a.len();
-            match a.get_mut(*i) {
-                Some(v) => put_at(v, rest, depth + 1, new),
-                None => Err(format!("an index 0 to {}", n.saturating_sub(1))),
+            if let Some(v) = a.get_mut(*i) {
+                return put_at(v, rest, depth + 1, new);
             }
         }
-        (toml::Value::Array(a), Step::Key(_)) => {
-            Err(format!("an index [0] to [{}]", a.len().saturating_sub(1)))
+        _ => {}
+    }
+    Err(expected(here, step))
+}
+
+/// What is valid in `here` where `step` is not: the keys of a table, the indices of an
+/// array.
+fn expected(here: &toml::Value, step: &Step) -> String {
+    match (here, step) {
+        (toml::Value::Table(t), Step::Key(_)) => {
+            let names = t.keys().cloned().collect::<Vec<_>>().join(", ");
+            format!("one of {names}")
         }
-        (toml::Value::Table(_), Step::Index(_)) => Err("a key, not an index".to_owned()),
-        _ => Err("no key below a single value".to_owned()),
+        (toml::Value::Array(a), Step::Index(_)) => {
+            format!("an index 0 to {}", a.len().saturating_sub(1))
+        }
+        (toml::Value::Array(a), Step::Key(_)) => {
+            format!("an index [0] to [{}]", a.len().saturating_sub(1))
+        }
+        (toml::Value::Table(_), Step::Index(_)) => "a key, not an index".to_owned(),
+        _ => "no key below a single value".to_owned(),
     }
 }
 
+/// The value at the dotted `key` of `params` (`surface.rms`, `slider.pads[0].x`), as a
+/// config holds it: SI numbers, the enums by name, `slider.pads` an array of tables;
+/// `None` for an optional key left unset. A `surface.seed` past TOML's integers
+/// (2^63 − 1) is the string of its digits, as in a config. The key is read by the
+/// parser of `--set`, so that what can be set can be read back under the same name.
+///
+/// ```
+/// use hdi_slider::{Params, config};
+/// let p = Params::paper_baseline();
+/// assert_eq!(config::get(&p, "surface.rms")?, Some(toml::Value::Float(1e-9)));
+/// assert!(config::get(&p, "slider.pads[0].x")?.is_some());
+/// let e = config::get(&p, "slider.pads[7].x").unwrap_err().to_string();
+/// assert_eq!(e, "unknown key slider.pads[7].x: expected an index 0 to 2");
+/// # Ok::<(), config::ConfigError>(())
+/// ```
+///
+/// # Errors
+/// [`ConfigError::UnknownKey`] with what is valid there, as `--set` would name it.
+pub fn get(params: &Params, key: &str) -> Result<Option<toml::Value>, ConfigError> {
+    let key = key.trim();
+    let path = known_path(key, None)?;
+    let root = toml::Value::Table(table_of(params));
+    let mut here = &root;
+    for (depth, step) in path.iter().enumerate() {
+        let next = match (here, step) {
+            (toml::Value::Table(t), Step::Key(k)) => t.get(k),
+            (toml::Value::Array(a), Step::Index(i)) => a.get(*i),
+            _ => None,
+        };
+        match next {
+            Some(v) => here = v,
+            // An optional key left unset: known, and nothing deeper asked.
+            None if depth == 1 && path.len() == 2 => return Ok(None),
+            None => {
+                return Err(ConfigError::UnknownKey {
+                    key: key.to_owned(),
+                    origin: None,
+                    valid: expected(here, step),
+                });
+            }
+        }
+    }
+    Ok(Some(here.clone()))
+}
+
+/// The path of the dotted `key` given at `origin`, checked to start with a section
+/// and a key of [`keys::keys`].
+fn known_path(key: &str, origin: Option<&Origin>) -> Result<Vec<Step>, ConfigError> {
+    let unknown = |valid: String| ConfigError::UnknownKey {
+        key: key.to_owned(),
+        origin: origin.cloned(),
+        valid,
+    };
+    let path = parse_path(key).ok_or_else(|| {
+        unknown("a dotted key such as surface.rms or slider.pads[0].x".to_owned())
+    })?;
+    if path.len() < 2 {
+        return Err(unknown(format!(
+            "section.key, a section one of {}",
+            SECTIONS.join(", ")
+        )));
+    }
+    check_known(&path, key, origin)?;
+    Ok(path)
+}
+
 /// Checks that `path` starts with a section and a key of [`keys::keys`].
-fn check_known(path: &[Step], dotted: &str, origin: &Origin) -> Result<(), ConfigError> {
+fn check_known(path: &[Step], dotted: &str, origin: Option<&Origin>) -> Result<(), ConfigError> {
     let unknown = |valid: String| ConfigError::UnknownKey {
         key: dotted.to_owned(),
-        origin: Some(origin.clone()),
+        origin: origin.cloned(),
         valid,
     };
     let section = match path.first() {
@@ -301,19 +379,7 @@ fn set_value(arg: &str) -> Result<Given, ConfigError> {
         return Err(bad());
     }
     let origin = Origin::Set(arg.to_owned());
-    let path = parse_path(key).ok_or_else(|| ConfigError::UnknownKey {
-        key: key.to_owned(),
-        origin: Some(origin.clone()),
-        valid: "a dotted key such as surface.rms or slider.pads[0].x".to_owned(),
-    })?;
-    if path.len() < 2 {
-        return Err(ConfigError::UnknownKey {
-            key: key.to_owned(),
-            origin: Some(origin),
-            valid: format!("section.key, a section one of {}", SECTIONS.join(", ")),
-        });
-    }
-    check_known(&path, key, &origin)?;
+    let path = known_path(key, Some(&origin))?;
     // One value and nothing else: `v = 1, w = 2` is not a TOML table of one key.
     let value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
         .ok()
@@ -355,7 +421,7 @@ fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, Con
     for (section, v) in table.iter().filter(|(k, _)| !skip.contains(&k.as_str())) {
         let Some(inner) = v.as_table() else {
             let path_ = vec![Step::Key(section.clone())];
-            check_known(&path_, section, &origin(section))?;
+            check_known(&path_, section, Some(&origin(section)))?;
             return Err(ConfigError::BadValue {
                 key: section.clone(),
                 origin: Some(origin(section)),
@@ -365,7 +431,7 @@ fn file_values(path: &Path, text: &str, skip: &[&str]) -> Result<Vec<Given>, Con
         for (name, value) in inner {
             let dotted = format!("{section}.{name}");
             let steps = vec![Step::Key(section.clone()), Step::Key(name.clone())];
-            check_known(&steps, &dotted, &origin(&dotted))?;
+            check_known(&steps, &dotted, Some(&origin(&dotted)))?;
             out.push(Given {
                 path: steps,
                 origin: origin(&dotted),
