@@ -33,9 +33,9 @@ use hdi::study::{
     paper_responses, simulate_run, slider_study,
 };
 
-use crate::atomic::OutputSet;
 use crate::cli::Preset;
 use crate::error::CliError;
+use hdi::study::OutputSet;
 
 /// Arguments of `hdi calibrate`.
 #[derive(Debug, Clone, Args)]
@@ -367,7 +367,8 @@ fn write_record(out: &Path, search: &Search, records: &[Record]) -> Result<(), C
     let mut set = OutputSet::new(out)?;
     set.write("search.csv", |w| w.write_all(csv.as_bytes()))?;
     set.write("search.json", |w| w.write_all(json.as_bytes()))?;
-    set.commit().map(|_| ())
+    set.commit()?;
+    Ok(())
 }
 
 /// `best.toml`: the best candidate as a study config that runs alone (`hdi study
@@ -410,7 +411,8 @@ fn write_best(
     }
     let mut set = OutputSet::new(out)?;
     set.write("best.toml", |w| w.write_all(s.as_bytes()))?;
-    set.commit().map(|_| ())
+    set.commit()?;
+    Ok(())
 }
 
 /// A design as the `[design]` table of a study config, in display units.

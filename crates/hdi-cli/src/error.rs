@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use hdi::config::ConfigError;
 use hdi::slider::{SliderError, cut};
-use hdi::study::StudyError;
+use hdi::study::{OutputError, StudyError};
 
 /// What can stop a command. [`CliError::exit_code`] says how the process ends.
 #[derive(Debug, thiserror::Error)]
@@ -69,6 +69,15 @@ impl CliError {
         }
     }
 
+    /// A study's error, with the output set's errors as the binary's own (the same
+    /// messages and exit codes as a run's outputs).
+    pub fn from_study(e: StudyError) -> CliError {
+        match e {
+            StudyError::Output(o) => o.into(),
+            e => CliError::Study(e),
+        }
+    }
+
     /// The process exit code: 2 for bad input (config, keys, values, files, budgets,
     /// the output directory), 1 for a failure of the run itself or of writing its
     /// results.
@@ -76,23 +85,20 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Config(_) | CliError::OutDir { .. } => 2,
-            CliError::Study(e) => match e {
-                // Bad input: the design, the shard, or a folder whose files are not
-                // this study's (another study, a corrupt runs.csv, missing runs).
-                StudyError::Config { .. }
-                | StudyError::ConfigParse { .. }
-                | StudyError::Shard { .. }
-                | StudyError::Conflict { .. }
-                | StudyError::Mismatch { .. }
-                | StudyError::Locked { .. }
-                | StudyError::CsvParse { .. }
-                | StudyError::Manifest { .. }
-                | StudyError::Incomplete { .. }
-                | StudyError::TooLarge { .. }
-                | StudyError::Threads { .. } => 2,
-                _ => 1,
-            },
+            // Bad input: the design, the shard, or a folder whose files are not this
+            // study's (another study, a corrupt runs.csv, missing runs).
+            CliError::Study(e) if e.is_input() => 2,
+            CliError::Study(_) => 1,
             CliError::Write { .. } | CliError::Plot { .. } | CliError::Run(_) => 1,
+        }
+    }
+}
+
+impl From<OutputError> for CliError {
+    fn from(e: OutputError) -> CliError {
+        match e {
+            OutputError::OutDir { path, source } => CliError::OutDir { path, source },
+            OutputError::Write { path, source } => CliError::Write { path, source },
         }
     }
 }

@@ -13,13 +13,12 @@
 //!   a run past its budgets of steps, samples or memory, unreadable config or height
 //!   file, unwritable output directory, bad arguments); 1 a failure of the run on
 //!   valid input or of writing its results. Errors are one line on stderr.
-//! - A command's output files appear together or not at all ([`atomic::OutputSet`]).
+//! - A command's output files appear together or not at all ([`hdi::study::OutputSet`]).
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
-mod atomic;
 mod calibrate;
 mod cli;
 mod error;

@@ -10,32 +10,12 @@ use clap::{Args, Subcommand};
 use hdi::config::ConfigError;
 use hdi::slider::Params;
 use hdi::study::{
-    Analysis, ArgNames, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot,
-    Response, RunRecord, Shard, StudyConfigError, StudyDir, StudyError, StudySummary, TableOne,
-    paper_responses, partial_residuals, plot_coefficients, plot_one_factor, plot_partial_residuals,
-    simulate_run, slider_study,
+    ArgNames, Design, Manifest, RunRecord, Shard, StudyConfigError, StudyDir, StudyError,
+    StudySummary, paper_responses, simulate_run, slider_study,
 };
 
-use crate::atomic::OutputSet;
 use crate::cli::Preset;
 use crate::error::CliError;
-
-/// The files a study folder gets besides `study.json` and `runs.csv`, written together
-/// once every run is there (or removed together when they cannot be made): Table I and
-/// its figure, and for a design that varies several factors over enough runs, where
-/// the power law holds (`analysis.*`) and its partial residuals.
-const REGRESSION_FILES: [&str; 6] = [
-    "regression.json",
-    "regression.md",
-    "coefficients.svg",
-    "analysis.json",
-    "analysis.md",
-    "residuals.svg",
-];
-
-/// The fewest runs for which `analysis.*` is written: a second-order surface in the
-/// eight factors' logarithms has 45 terms, and needs more runs than that.
-const ANALYSIS_MIN_RUNS: usize = 64;
 
 /// Arguments of `hdi study`.
 #[derive(Debug, Clone, Args)]
@@ -323,12 +303,9 @@ fn merge(
     Ok(((merged.records.len(), merged.design_runs()), written))
 }
 
-/// Writes `regression.json`, `regression.md`, `coefficients.svg` and, for a one-factor
-/// design, `<stem>.svg` (z1max) and `<stem>_pressure.svg`, as a set: each is drawn
-/// in full before any is renamed into place, and regression files of an earlier set
-/// that this one cannot replace (no regression can be fitted) are removed, so that
-/// the folder never holds outputs of other rows. `design_runs` is the design's size
-/// (more than the records for a partial merge, which the outputs then say).
+/// Writes the regression, its analysis and the plots of a complete study as a set
+/// ([`hdi::study::write_study_files`]), and prints a note for each that could not be
+/// made.
 fn outputs(
     records: &[RunRecord],
     design_runs: usize,
@@ -337,111 +314,10 @@ fn outputs(
     stem: &str,
     out: &Path,
 ) -> Result<Vec<PathBuf>, CliError> {
-    let mut set = OutputSet::new(out)?;
-    let mut names: Vec<String> = Vec::new();
-    let mut stale: Vec<String> = Vec::new();
-    // A one-factor design holds six factors constant: the regression drops them and
-    // says so; a design with fewer usable runs than unknowns has no regression.
-    let seed = design.map_or(0, Design::seed);
-    match TableOne::fit(records, &Filter::default())
-        .and_then(|t| t.with_bootstrap(records, BOOTSTRAP_RESAMPLES, seed))
-    {
-        Ok(mut table) => {
-            table.design_runs = design_runs;
-            set.write("regression.json", |w| {
-                w.write_all(table.to_json().as_bytes())
-            })?;
-            set.write("regression.md", |w| {
-                w.write_all(table.to_markdown().as_bytes())
-            })?;
-            set.write_path("coefficients.svg", |p| {
-                plot_coefficients(p, &table).map_err(CliError::Study)
-            })?;
-            names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
-            let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
-            if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
-                let analysis = Analysis::of(records, base, &Filter::default());
-                set.write("analysis.json", |w| {
-                    w.write_all(analysis.to_json().as_bytes())
-                })?;
-                set.write("analysis.md", |w| {
-                    w.write_all(analysis.to_markdown().as_bytes())
-                })?;
-                let z = Response::Z1max.name();
-                let samples = hdi::study::samples(records, z, &Filter::default());
-                let fit = &table.z1max;
-                let title = format!(
-                    "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
-                    fit.n
-                );
-                set.write_path("residuals.svg", |p| {
-                    plot_partial_residuals(p, &title, &partial_residuals(fit, &samples))
-                        .map_err(CliError::Study)
-                })?;
-                names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
-            }
-        }
-        Err(e) => eprintln!("note: no regression: {e}"),
+    let files = hdi::study::write_study_files(records, design_runs, design, base, stem, out)
+        .map_err(CliError::from_study)?;
+    for note in &files.notes {
+        eprintln!("note: {note}");
     }
-    if let Some(Design::Grid { factor, by, .. }) = design {
-        for (response, suffix) in [
-            (Response::Z1max, ""),
-            (Response::ContactPressure, "_pressure"),
-        ] {
-            let name = format!("{stem}{suffix}.svg");
-            let what = match response {
-                Response::Z1max => "maximum bouncing height of pad 1",
-                Response::ContactPressure => "maximum contact pressure of pad 1",
-            };
-            let lines = by.map_or_else(String::new, |b| format!(", one line per {}", b.symbol()));
-            let partial = if records.len() < design_runs {
-                format!(" ({} of {} runs)", records.len(), design_runs)
-            } else {
-                String::new()
-            };
-            let title = format!(
-                "{stem}: {what} against {} ({}){lines}{partial}",
-                factor.description().to_lowercase(),
-                factor.symbol()
-            );
-            let spec = OneFactorPlot {
-                x: *factor,
-                by: *by,
-                response,
-                title,
-            };
-            let mut skipped = None;
-            set.write_path(&name, |p| match plot_one_factor(p, records, &spec) {
-                // Every run failed: nothing to draw; an empty file stands in, removed below.
-                Err(StudyError::Plot { message, .. }) => {
-                    skipped = Some(message);
-                    std::fs::write(p, b"").map_err(|source| CliError::Write {
-                        path: p.to_owned(),
-                        source,
-                    })
-                }
-                other => other.map_err(CliError::Study),
-            })?;
-            match skipped {
-                None => names.push(name),
-                Some(message) => {
-                    eprintln!("note: no {name}: {message}");
-                    stale.push(name);
-                }
-            }
-        }
-    }
-    // Everything is drawn: now move the set into place, and drop what it replaces
-    // without a new version (and the stand-ins of figures that could not be drawn).
-    set.commit()?;
-    for name in REGRESSION_FILES
-        .iter()
-        .map(|s| (*s).to_owned())
-        .chain(stale)
-    {
-        if !names.contains(&name) {
-            let _ = std::fs::remove_file(out.join(&name));
-        }
-    }
-    Ok(names.iter().map(|n| out.join(n)).collect())
+    Ok(files.written)
 }

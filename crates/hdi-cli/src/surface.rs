@@ -7,9 +7,9 @@ use hdi::slider::{
     surface_memory, target_acf,
 };
 
-use crate::atomic::OutputSet;
 use crate::error::CliError;
 use crate::plot::{SurfacePlot, surface_svg};
+use hdi::study::OutputSet;
 
 /// What to change when a surface does not fit in memory.
 const MEMORY_HINT: &str = "give a smaller surface.nx and surface.ny, shorten \

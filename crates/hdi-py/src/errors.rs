@@ -98,22 +98,12 @@ pub fn slider_err(e: &SliderError) -> PyErr {
 /// A study's error: the command line's bad input (exit 2) is a `ConfigError`, the rest
 /// a `StudyError`.
 pub fn study_err(e: &StudyError) -> PyErr {
-    let bad_input = matches!(
-        e,
-        StudyError::Config { .. }
-            | StudyError::ConfigParse { .. }
-            | StudyError::Shard { .. }
-            | StudyError::Conflict { .. }
-            | StudyError::Mismatch { .. }
-            | StudyError::Locked { .. }
-            | StudyError::CsvParse { .. }
-            | StudyError::Manifest { .. }
-            | StudyError::Incomplete { .. }
-            | StudyError::TooLarge { .. }
-            | StudyError::Threads { .. }
-    );
     err(
-        if bad_input { Kind::Config } else { Kind::Study },
+        if e.is_input() {
+            Kind::Config
+        } else {
+            Kind::Study
+        },
         e.to_string(),
     )
 }

@@ -2,10 +2,9 @@
 //! design, parameters and identity, so that the command line and Python resume each
 //! other's folders), and `runs.csv` read back as columns.
 //!
-//! The config is read by `hdi::study::load_study_config` and the shard and thread
-//! arguments by `shard_arg` and `threads_arg`, as the binary reads them. The outputs
-//! written once every run is there are those of `crates/hdi-cli/src/study.rs`
-//! (binary-internal, hence restated here): keep the two in step.
+//! The config is read by `hdi::study::load_study_config`, the shard and thread
+//! arguments by `shard_arg` and `threads_arg`, and the outputs written once every run
+//! is there by `write_study_files`, as the binary does each.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -14,10 +13,8 @@ use std::sync::mpsc;
 use hdi::config::{self, ConfigError};
 use hdi::slider::{Params, Simulation};
 use hdi::study::{
-    Analysis, ArgNames, BOOTSTRAP_RESAMPLES, Design, Factor, Filter, Manifest, OneFactorPlot,
-    Response, RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig, StudyConfigError,
-    StudyDir, StudyError, TableOne, paper_responses, partial_residuals, plot_coefficients,
-    plot_one_factor, plot_partial_residuals, run_params, slider_study,
+    ArgNames, Factor, Manifest, RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig,
+    StudyConfigError, StudyDir, StudyError, paper_responses, run_params, slider_study,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -25,19 +22,6 @@ use pyo3::types::{PyDict, PyList};
 
 use crate::errors::{Kind, config_err, err, study_err};
 use crate::run::{SIGNAL_PERIOD, Stopped, Watch, on_main_thread, run_watched};
-
-/// The files a study folder gets besides `study.json` and `runs.csv` (as `hdi study`).
-const REGRESSION_FILES: [&str; 6] = [
-    "regression.json",
-    "regression.md",
-    "coefficients.svg",
-    "analysis.json",
-    "analysis.md",
-    "residuals.svg",
-];
-
-/// The fewest runs for which `analysis.*` is written (as `hdi study`).
-const ANALYSIS_MIN_RUNS: usize = 64;
 
 /// An error of the study's input or run, before it becomes a Python exception.
 enum Failure {
@@ -273,21 +257,20 @@ fn execute(
     }
     let summary = result.map_err(failed)?;
     let (_, all) = hdi::study::read_runs(&out.join(hdi::study::RUNS_CSV)).map_err(failed)?;
-    let mut notes = Vec::new();
-    let written = if all.len() == cfg.runs.len() {
-        outputs(
+    let files = if all.len() == cfg.runs.len() {
+        hdi::study::write_study_files(
             &all,
             cfg.runs.len(),
             Some(&cfg.design),
             &cfg.params,
             stem,
             out,
-            &mut notes,
         )
         .map_err(failed)?
     } else {
-        Vec::new()
+        hdi::study::StudyFiles::default()
     };
+    let (written, notes) = (files.written, files.notes);
     drop(sink);
     Ok(StudyRun {
         design_runs: summary.design_runs,
@@ -299,114 +282,6 @@ fn execute(
         written,
         notes,
     })
-}
-
-/// Writes the regression, the analysis and the plots of a complete study as a set, as
-/// `hdi study` does (each drawn in full before any is renamed into place; regression
-/// files of an earlier set that this one cannot replace are removed).
-fn outputs(
-    records: &[RunRecord],
-    design_runs: usize,
-    design: Option<&Design>,
-    base: &Params,
-    stem: &str,
-    out: &Path,
-    notes: &mut Vec<String>,
-) -> Result<Vec<PathBuf>, StudyError> {
-    let io = |path: &Path, source: std::io::Error| StudyError::Io {
-        path: path.to_owned(),
-        source,
-    };
-    let staging = tempfile::Builder::new()
-        .prefix(".hdi-outputs-")
-        .tempdir_in(out)
-        .map_err(|e| io(out, e))?;
-    let stage = |name: &str| staging.path().join(name);
-    let mut names: Vec<String> = Vec::new();
-    let seed = design.map_or(0, Design::seed);
-    match TableOne::fit(records, &Filter::default())
-        .and_then(|t| t.with_bootstrap(records, BOOTSTRAP_RESAMPLES, seed))
-    {
-        Ok(mut table) => {
-            table.design_runs = design_runs;
-            table.write_json(&stage("regression.json"))?;
-            table.write_markdown(&stage("regression.md"))?;
-            plot_coefficients(&stage("coefficients.svg"), &table)?;
-            names.extend(REGRESSION_FILES[..3].iter().map(|s| (*s).to_owned()));
-            let varied = design.map_or(Factor::ALL.len(), |d| d.varied().len());
-            if varied >= 2 && records.len() >= ANALYSIS_MIN_RUNS {
-                let analysis = Analysis::of(records, base, &Filter::default());
-                std::fs::write(stage("analysis.json"), analysis.to_json())
-                    .and_then(|()| std::fs::write(stage("analysis.md"), analysis.to_markdown()))
-                    .map_err(|e| io(&out.join("analysis.md"), e))?;
-                let z = Response::Z1max.name();
-                let samples = hdi::study::samples(records, z, &Filter::default());
-                let fit = &table.z1max;
-                plot_partial_residuals(
-                    &stage("residuals.svg"),
-                    &format!(
-                        "Partial residuals of the power-law fit of z1max ({} runs): where a band bends, the power law does",
-                        fit.n
-                    ),
-                    &partial_residuals(fit, &samples),
-                )?;
-                names.extend(REGRESSION_FILES[3..].iter().map(|s| (*s).to_owned()));
-            }
-        }
-        Err(e) => notes.push(format!("no regression: {e}")),
-    }
-    if let Some(Design::Grid { factor, by, .. }) = design {
-        for (response, suffix) in [
-            (Response::Z1max, ""),
-            (Response::ContactPressure, "_pressure"),
-        ] {
-            let name = format!("{stem}{suffix}.svg");
-            let what = match response {
-                Response::Z1max => "maximum bouncing height of pad 1",
-                Response::ContactPressure => "maximum contact pressure of pad 1",
-            };
-            let lines = by.map_or_else(String::new, |b| format!(", one line per {}", b.symbol()));
-            let partial = if records.len() < design_runs {
-                format!(" ({} of {} runs)", records.len(), design_runs)
-            } else {
-                String::new()
-            };
-            let title = format!(
-                "{stem}: {what} against {} ({}){lines}{partial}",
-                factor.description().to_lowercase(),
-                factor.symbol()
-            );
-            match plot_one_factor(
-                &stage(&name),
-                records,
-                &OneFactorPlot {
-                    x: *factor,
-                    by: *by,
-                    response,
-                    title,
-                },
-            ) {
-                Ok(()) => names.push(name),
-                Err(StudyError::Plot { message, .. }) => {
-                    notes.push(format!("no {name}: {message}"));
-                    let _ = std::fs::remove_file(out.join(&name));
-                }
-                Err(e) => return Err(e),
-            }
-        }
-    }
-    let mut written = Vec::new();
-    for name in &names {
-        let target = out.join(name);
-        std::fs::rename(stage(name), &target).map_err(|e| io(&target, e))?;
-        written.push(target);
-    }
-    for name in REGRESSION_FILES {
-        if !names.iter().any(|n| n == name) {
-            let _ = std::fs::remove_file(out.join(name));
-        }
-    }
-    Ok(written)
 }
 
 /// The columns of a `runs.csv` (sorted by index): `index` (int64), `seed` (uint64),

@@ -165,9 +165,36 @@ pub enum StudyError {
         /// The backend's message.
         message: String,
     },
+    /// An output set ([`OutputSet`](crate::OutputSet)) could not be staged or moved in.
+    #[error(transparent)]
+    Output(#[from] crate::OutputError),
 }
 
 impl StudyError {
+    /// Whether this is bad input rather than a failure of the work: the design, the
+    /// shard, the threads, or a folder whose files are not this study's (another
+    /// study, a corrupt `runs.csv`, missing runs, a lock), or an output directory that
+    /// cannot be written. The command line exits with 2 for these, 1 for the rest, and
+    /// the Python package raises `ConfigError` for these.
+    #[must_use]
+    pub fn is_input(&self) -> bool {
+        matches!(
+            self,
+            StudyError::Config { .. }
+                | StudyError::ConfigParse { .. }
+                | StudyError::Shard { .. }
+                | StudyError::Conflict { .. }
+                | StudyError::Mismatch { .. }
+                | StudyError::Locked { .. }
+                | StudyError::CsvParse { .. }
+                | StudyError::Manifest { .. }
+                | StudyError::Incomplete { .. }
+                | StudyError::TooLarge { .. }
+                | StudyError::Threads { .. }
+                | StudyError::Output(crate::OutputError::OutDir { .. })
+        )
+    }
+
     /// An [`StudyError::Io`] for `path`.
     pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         StudyError::Io {

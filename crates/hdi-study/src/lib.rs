@@ -96,6 +96,7 @@ mod design;
 mod error;
 mod execute;
 mod factor;
+mod files;
 mod manifest;
 mod merge;
 #[cfg(feature = "plot")]
@@ -108,6 +109,8 @@ mod seed;
 mod shard;
 mod sink;
 mod slider;
+#[cfg(feature = "plot")]
+mod study_files;
 mod table;
 
 pub use analysis::{
@@ -124,6 +127,7 @@ pub use design::{Design, MAX_RUNS, RunSpec, factorial, grid, latin_hypercube};
 pub use error::StudyError;
 pub use execute::{MAX_THREADS_PER_CORE, Study, StudyObserver, StudySummary, max_threads};
 pub use factor::{Baseline, Factor};
+pub use files::{OutputError, OutputSet};
 pub use manifest::{
     Manifest, ManifestRun, STUDY_JSON, json_differences, read_manifest, write_manifest,
 };
@@ -144,6 +148,8 @@ pub use slider::{
     passing_ratio, record_params, run_params, set_factor, share_surface, simulate_run,
     slider_study,
 };
+#[cfg(feature = "plot")]
+pub use study_files::{ANALYSIS_MIN_RUNS, REGRESSION_FILES, StudyFiles, write_study_files};
 pub use table::{BOOTSTRAP_RESAMPLES, TableBootstrap, TableOne};
 
 /// The examples of the crate's README.md, run as doctests.
