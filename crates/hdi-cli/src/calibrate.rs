@@ -390,7 +390,7 @@ fn write_best(
         config.display(),
         sets.join(" ")
     );
-    s.push_str(&design_toml(design));
+    s.push_str(&design.to_toml());
     let mut section = String::new();
     for set in config::sets_between(&Params::paper_baseline(), best) {
         let Some((key, value)) = set.split_once('=') else {
@@ -413,61 +413,4 @@ fn write_best(
     set.write("best.toml", |w| w.write_all(s.as_bytes()))?;
     set.commit()?;
     Ok(())
-}
-
-/// A design as the `[design]` table of a study config, in display units.
-fn design_toml(design: &Design) -> String {
-    let disp = |f: Factor, v: f64| format_float(f.to_display(v));
-    let mut s = String::from("[design]\n");
-    let fixed_line = |fixed: &std::collections::BTreeMap<Factor, f64>| {
-        let items: Vec<String> = fixed
-            .iter()
-            .map(|(f, &v)| format!("{f} = {}", disp(*f, v)))
-            .collect();
-        format!("fixed = {{ {} }}\n", items.join(", "))
-    };
-    match design {
-        Design::Lhs {
-            seed,
-            runs,
-            replicates,
-            factors,
-            ranges,
-            sample_seed,
-            fixed,
-            shared_surface,
-        } => {
-            let _ = write!(s, "kind = \"lhs\"\nseed = {seed}\nruns = {runs}\n");
-            if *replicates > 1 {
-                let _ = writeln!(s, "replicates = {replicates}");
-            }
-            let names: Vec<String> = factors.iter().map(|f| format!("\"{f}\"")).collect();
-            let _ = writeln!(s, "factors = [{}]", names.join(", "));
-            if !ranges.is_empty() {
-                let items: Vec<String> = ranges
-                    .iter()
-                    .map(|(f, r)| format!("{f} = [{}, {}]", disp(*f, r[0]), disp(*f, r[1])))
-                    .collect();
-                let _ = writeln!(s, "ranges = {{ {} }}", items.join(", "));
-            }
-            if let Some(ss) = sample_seed {
-                let _ = writeln!(s, "sample_seed = {ss}");
-            }
-            if !fixed.is_empty() {
-                s.push_str(&fixed_line(fixed));
-            }
-            if *shared_surface {
-                s.push_str("shared_surface = true\n");
-            }
-        }
-        other => {
-            // Searches vary an lhs design; other kinds are written as JSON for the record.
-            let _ = writeln!(
-                s,
-                "# not an lhs design: {}",
-                serde_json::to_string(other).unwrap_or_default()
-            );
-        }
-    }
-    s
 }

@@ -270,11 +270,59 @@ impl Design {
     /// ([`Factor::from_display`]): the form of a study config, from code.
     #[must_use]
     pub fn from_display(self) -> Design {
-        let conv = |f: Factor, v: Vec<f64>| -> Vec<f64> {
-            v.into_iter().map(|x| f.from_display(x)).collect()
+        self.map_values(Factor::from_display)
+    }
+
+    /// The same design with every value converted from SI to display units
+    /// ([`Factor::to_display`]): the inverse of [`from_display`](Self::from_display), up
+    /// to the rounding of the two conversions.
+    #[must_use]
+    pub fn to_display(self) -> Design {
+        self.map_values(Factor::to_display)
+    }
+
+    /// The design as the `[design]` table of a study config, in display units, which
+    /// [`from_toml_str`](Self::from_toml_str) reads back to this design (up to the
+    /// rounding of [`to_display`](Self::to_display) and back). `hdi calibrate` writes
+    /// its best candidate's design so.
+    ///
+    /// ```
+    /// use std::collections::BTreeMap;
+    /// use hdi_study::{Design, Factor};
+    /// let design = Design::Lhs {
+    ///     seed: 7,
+    ///     runs: 256,
+    ///     replicates: 1,
+    ///     factors: Factor::ALL.to_vec(),
+    ///     // λ* and V have the same number in SI and display units: exact both ways.
+    ///     ranges: BTreeMap::from([(Factor::LambdaStar, [4.0, 80.0]), (Factor::Velocity, [5.0, 31.0])]),
+    ///     sample_seed: Some(11),
+    ///     fixed: BTreeMap::from([(Factor::DampingRatio, 0.1)]),
+    ///     shared_surface: false,
+    /// };
+    /// assert_eq!(Design::from_toml_str(&design.to_toml())?, design);
+    /// # Ok::<(), hdi_study::StudyError>(())
+    /// ```
+    #[cfg(feature = "config")]
+    #[must_use]
+    pub fn to_toml(&self) -> String {
+        #[derive(serde::Serialize)]
+        struct Table {
+            design: Design,
+        }
+        let table = Table {
+            design: self.clone().to_display(),
         };
-        let fixed_si = |m: BTreeMap<Factor, f64>| -> BTreeMap<Factor, f64> {
-            m.into_iter().map(|(f, v)| (f, f.from_display(v))).collect()
+        // A design is numbers, names and tables of them: it always serialises.
+        toml::to_string(&table).unwrap_or_default()
+    }
+
+    /// The same design with `convert(factor, value)` applied to every value.
+    fn map_values(self, convert: impl Fn(Factor, f64) -> f64) -> Design {
+        let conv =
+            |f: Factor, v: Vec<f64>| -> Vec<f64> { v.into_iter().map(|x| convert(f, x)).collect() };
+        let fixed_of = |m: BTreeMap<Factor, f64>| -> BTreeMap<Factor, f64> {
+            m.into_iter().map(|(f, v)| (f, convert(f, v))).collect()
         };
         match self {
             Design::Grid {
@@ -296,7 +344,7 @@ impl Design {
                     None => by_levels,
                 },
                 replicates,
-                fixed: fixed_si(fixed),
+                fixed: fixed_of(fixed),
                 shared_surface,
             },
             Design::Factorial {
@@ -309,7 +357,7 @@ impl Design {
                 seed,
                 levels: levels.into_iter().map(|(f, l)| (f, conv(f, l))).collect(),
                 replicates,
-                fixed: fixed_si(fixed),
+                fixed: fixed_of(fixed),
                 shared_surface,
             },
             Design::Lhs {
@@ -328,10 +376,10 @@ impl Design {
                 factors,
                 ranges: ranges
                     .into_iter()
-                    .map(|(f, [lo, hi])| (f, [f.from_display(lo), f.from_display(hi)]))
+                    .map(|(f, [lo, hi])| (f, [convert(f, lo), convert(f, hi)]))
                     .collect(),
                 sample_seed,
-                fixed: fixed_si(fixed),
+                fixed: fixed_of(fixed),
                 shared_surface,
             },
         }
