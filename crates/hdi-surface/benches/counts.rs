@@ -1,5 +1,5 @@
 //! A fixed workload for instruction counts under callgrind (the figures of
-//! notes/issue17-surface.md), one function per figure so that
+//! `docs/performance.md`, issue 17), one function per figure so that
 //! `--toggle-collect` can count it alone:
 //!
 //! ```text
@@ -11,7 +11,12 @@
 //!     target/release/deps/counts-<hash> sample
 //! valgrind --tool=callgrind --toggle-collect='*counts::pads_*' \
 //!     target/release/deps/counts-<hash> pads
+//! valgrind --tool=callgrind target/release/deps/counts-<hash> generate
+//! valgrind --tool=callgrind target/release/deps/counts-<hash> generate-2
 //! ```
+//!
+//! The last two count the whole process, the helper threads of a generation on two
+//! threads included (`--toggle-collect` follows the calling thread only).
 //!
 //! Run by `cargo bench` without a mode, it does both once and prints the wall
 //! times (a smoke test, not a measurement).
@@ -28,6 +33,14 @@ const SAMPLES: u32 = 1_000_000;
 #[inline(never)]
 fn generate_once(generator: &MovingAverage, seed: u64) -> Surface {
     generator.generate(seed).unwrap()
+}
+
+/// The same surface on `threads` threads, from a fresh workspace.
+#[inline(never)]
+fn generate_on(generator: &MovingAverage, seed: u64, threads: usize) -> Surface {
+    let threads = std::num::NonZeroUsize::new(threads).unwrap();
+    let mut workspace = MovingAverageWorkspace::new().with_threads(threads);
+    generator.generate_with(seed, &mut workspace).unwrap()
 }
 
 /// Another baseline surface from a workspace that made one already.
@@ -139,6 +152,9 @@ fn main() {
         }
         "generate" => {
             black_box(generate_once(&generator, 7));
+        }
+        "generate-2" => {
+            black_box(generate_on(&generator, 7, 2));
         }
         "sample" | "sample-wrapped" => {
             let surface = generator.generate(7).unwrap();
