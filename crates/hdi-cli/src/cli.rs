@@ -110,21 +110,29 @@ pub enum Preset {
     /// ratio 0.0184 of a fixed 0.386 mg, friction 0.366, a softer suspension
     /// (`Params::paper_fitted()`).
     Fitted,
+    /// The best of the calibration search that cannot tip (`hdi calibrate --config
+    /// studies/calibrate-no-tip.toml`, docs/reproduction.md): a 0.152 mg slider 1.11 mm
+    /// long, its pads moved, damping ratio 0.0184 of a fixed 0.188 mg, friction 0.068,
+    /// a softer suspension (`Params::paper_no_tip()`).
+    NoTip,
 }
 
 impl Preset {
+    /// The parameter set of this preset.
+    #[must_use]
+    pub fn params(self) -> Params {
+        match self {
+            Preset::Baseline => Params::paper_baseline(),
+            Preset::Calibrated => Params::paper_calibrated(),
+            Preset::Fitted => Params::paper_fitted(),
+            Preset::NoTip => Params::paper_no_tip(),
+        }
+    }
+
     /// The `--set` arguments that make this preset from the baseline.
     #[must_use]
     pub fn sets(self) -> Vec<String> {
-        match self {
-            Preset::Baseline => Vec::new(),
-            Preset::Calibrated => {
-                config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
-            }
-            Preset::Fitted => {
-                config::sets_between(&Params::paper_baseline(), &Params::paper_fitted())
-            }
-        }
+        config::sets_between(&Params::paper_baseline(), &self.params())
     }
 }
 

@@ -381,42 +381,72 @@ fn the_calibrated_preset_prints_the_calibrated_parameters() {
     assert_eq!(back, want);
 }
 
-#[test]
-fn the_fitted_preset_prints_the_fitted_parameters_and_its_study_config_holds_them() {
-    let o = hdi(&["params", "--preset", "fitted"]);
+/// `hdi params --preset NAME` prints `preset`, and the Table I config `study` is the
+/// preset written out (and the adaptive policy), so that it runs without `--preset`;
+/// but for the mass and the damping ratio, which its design varies, over ranges centred
+/// on the preset's values (geometric centres, to `centre_tolerance`).
+fn preset_and_its_study_config_agree(
+    name: &str,
+    preset: &Params,
+    study: &str,
+    centre_tolerance: f64,
+) {
+    let o = hdi(&["params", "--preset", name]);
     assert!(o.status.success(), "{}", stderr(&o));
     let back: Params = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
-    assert_eq!(back, Params::paper_fitted());
-    // studies/table1-fitted.toml is the preset written out (and the adaptive policy),
-    // so the study runs without --preset; but for the mass and the damping ratio, which
-    // its design varies, over ranges centred on the preset's values (geometric centres;
-    // the bounds are written to three digits, so to 1e-3).
-    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies/table1-fitted.toml");
+    assert_eq!(&back, preset, "{name}");
+    let config = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../studies")
+        .join(study);
     let loaded = hdi::config::load_except(Some(&config), &[], &["design"]).unwrap();
-    let mut want = Params::paper_fitted();
+    let mut want = preset.clone();
     want.slider.mass = loaded.slider.mass;
     want.contact.damping_ratio = loaded.contact.damping_ratio;
     want.solver.policy = hdi::slider::Policy::Adaptive;
-    assert_eq!(loaded, want);
+    assert_eq!(loaded, want, "{study}");
     let text = std::fs::read_to_string(&config).unwrap();
     let hdi::study::Design::Lhs { ranges, .. } = hdi::study::Design::from_toml_str(&text).unwrap()
     else {
-        panic!("table1-fitted.toml is a Latin hypercube");
+        panic!("{study} is a Latin hypercube");
     };
-    let fitted = Params::paper_fitted();
     for (factor, value) in [
-        (hdi::study::Factor::Mass, fitted.slider.mass),
+        (hdi::study::Factor::Mass, preset.slider.mass),
         (
             hdi::study::Factor::DampingRatio,
-            fitted.contact.damping_ratio,
+            preset.contact.damping_ratio,
         ),
     ] {
         let [lo, hi] = ranges[&factor];
         let centre = (lo * hi).sqrt();
         assert!(
-            (centre / value - 1.0).abs() < 1e-3,
-            "{factor}: {centre} vs {value}"
+            (centre / value - 1.0).abs() < centre_tolerance,
+            "{study}, {factor}: {centre} vs {value}"
         );
+    }
+}
+
+#[test]
+fn the_fitted_preset_prints_the_fitted_parameters_and_its_study_config_holds_them() {
+    // The bounds of table1-fitted.toml are written to three digits: centres to 1e-3.
+    let fitted = Params::paper_fitted();
+    preset_and_its_study_config_agree("fitted", &fitted, "table1-fitted.toml", 1e-3);
+}
+
+#[test]
+fn the_no_tip_preset_is_the_no_tip_search_s_best_and_its_study_config_holds_it() {
+    // table1-no-tip.toml is the search's best.toml, its bounds the candidate's value
+    // times and over √50 to 17 digits: the centre is the value to a few ulps.
+    let no_tip = Params::paper_no_tip();
+    preset_and_its_study_config_agree("no-tip", &no_tip, "table1-no-tip.toml", 1e-14);
+}
+
+#[test]
+fn every_preset_of_the_library_is_a_preset_of_the_command_line() {
+    for name in Params::PRESETS {
+        let o = hdi(&["params", "--preset", name]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let back: Params = toml::from_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
+        assert_eq!(Some(back), Params::preset(name), "{name}");
     }
 }
 

@@ -530,7 +530,7 @@ fn every_committed_study_loads_through_the_binary_under_every_preset() {
             .runs()
             .unwrap()
             .len();
-        for preset in ["baseline", "calibrated", "fitted"] {
+        for preset in hdi::slider::Params::PRESETS {
             let out = tmp.path().join(format!("{loaded}"));
             let shard = format!("1/{n}");
             let o = hdi(&[

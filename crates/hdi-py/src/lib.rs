@@ -28,6 +28,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(baseline, m)?)?;
     m.add_function(wrap_pyfunction!(calibrated, m)?)?;
     m.add_function(wrap_pyfunction!(fitted, m)?)?;
+    m.add_function(wrap_pyfunction!(no_tip, m)?)?;
     m.add_function(wrap_pyfunction!(params::set_args, m)?)?;
     m.add_function(wrap_pyfunction!(run::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(run::rust_wall_time, m)?)?;
@@ -51,6 +52,16 @@ fn baseline() -> params::PyParams {
 fn fitted() -> params::PyParams {
     params::PyParams {
         inner: hdi::slider::Params::paper_fitted(),
+    }
+}
+
+/// The best of the calibration search that cannot tip (`hdi calibrate --config
+/// studies/calibrate-no-tip.toml`; docs/reproduction.md), `hdi simulate --preset
+/// no-tip`.
+#[pyfunction]
+fn no_tip() -> params::PyParams {
+    params::PyParams {
+        inner: hdi::slider::Params::paper_no_tip(),
     }
 }
 

@@ -159,21 +159,16 @@ pub fn study(
     threads: Option<usize>,
     retry_failed: bool,
 ) -> PyResult<StudyRun> {
-    let preset_sets = match preset {
-        "baseline" => Vec::new(),
-        "calibrated" => {
-            config::sets_between(&Params::paper_baseline(), &Params::paper_calibrated())
-        }
-        "fitted" => config::sets_between(&Params::paper_baseline(), &Params::paper_fitted()),
-        other => {
-            return Err(err(
-                Kind::Config,
-                format!(
-                    "preset: `{other}` is not a preset: expected baseline, calibrated or fitted"
-                ),
-            ));
-        }
+    let Some(preset_params) = Params::preset(preset) else {
+        return Err(err(
+            Kind::Config,
+            format!(
+                "preset: `{preset}` is not a preset: expected one of {}",
+                Params::PRESETS.join(", ")
+            ),
+        ));
     };
+    let preset_sets = config::sets_between(&Params::paper_baseline(), &preset_params);
     let fail = |f: Failure| f.into_py(&sets);
     let shard = hdi::study::shard_arg(shard.as_deref().unwrap_or("0/1"), &NAMES)
         .map_err(|e| fail(e.into()))?;

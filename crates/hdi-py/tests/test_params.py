@@ -23,6 +23,8 @@ def test_baseline_and_calibrated_are_the_command_lines(cli) -> None:
     }
     assert hdi.fitted().to_toml() == cli("params", "--preset", "fitted").stdout
     assert hdi.fitted()["contact.damping_mass"] == 3.86e-7
+    assert hdi.no_tip().to_toml() == cli("params", "--preset", "no-tip").stdout
+    assert hdi.no_tip()["contact.friction"] == 6.802538128647738e-2
 
 
 def test_keys_are_those_of_hdi_params() -> None:

@@ -690,6 +690,58 @@ impl Params {
         p
     }
 
+    /// The best candidate of the calibration search that cannot tip (`hdi calibrate
+    /// --config studies/calibrate-no-tip.toml`, candidate s1-c11; its record and its
+    /// Table I in `docs/reproduction.md`), as found, not rounded, so that
+    /// `studies/table1-no-tip.toml` is this set over the Table I design: 16 of 16 signs
+    /// over its 1024 runs and no run tipping. Every value not listed is the baseline's.
+    ///
+    /// - A 0.152 mg slider 1.11 mm long, the trailing pad at x = −0.295 mm and the
+    ///   leading pads at x = +0.437 mm, 0.0884 mm below the centre of mass.
+    /// - Contact damping ratio 0.0184 referred to a fixed 0.188 mg, friction coefficient
+    ///   0.068: the friction moment about the leading pads, μ e (F + 2F_m), stays below
+    ///   the load's restoring moment F x₂ for every γ of the study (μ e / x₂ = 0.014).
+    /// - Suspension 12.5 N/m and 3.12e-5 N m/rad.
+    #[must_use]
+    pub fn paper_no_tip() -> Self {
+        let mut p = Self::paper_baseline();
+        p.slider.mass = 1.524864155179626e-7;
+        p.slider.length = 1.1088668772279192e-3;
+        p.slider.pad_depth = 8.843904477702406e-5;
+        p.slider.pads[0].x = -2.945015484212926e-4;
+        p.slider.pads[1].x = 4.3710825565861707e-4;
+        p.slider.pads[2].x = 4.3710825565861707e-4;
+        p.contact.damping_ratio = 1.840608987621756e-2;
+        p.contact.damping_mass = Some(1.8797104498673715e-7);
+        p.contact.friction = 6.802538128647738e-2;
+        p.suspension.stiffness = 12.537757867223396;
+        p.suspension.pitch_stiffness = 3.1231094476639477e-5;
+        p
+    }
+
+    /// The names of the named parameter sets, as the command line's `--preset` and the
+    /// Python package take them: the baseline and the three calibrations.
+    pub const PRESETS: [&'static str; 4] = ["baseline", "calibrated", "fitted", "no-tip"];
+
+    /// The named parameter set `name` (one of [`PRESETS`](Self::PRESETS)), if it is one.
+    ///
+    /// ```
+    /// use hdi_slider::Params;
+    /// assert_eq!(Params::preset("fitted"), Some(Params::paper_fitted()));
+    /// assert!(Params::PRESETS.iter().all(|n| Params::preset(n).is_some()));
+    /// assert_eq!(Params::preset("tuned"), None);
+    /// ```
+    #[must_use]
+    pub fn preset(name: &str) -> Option<Self> {
+        match name {
+            "baseline" => Some(Self::paper_baseline()),
+            "calibrated" => Some(Self::paper_calibrated()),
+            "fitted" => Some(Self::paper_fitted()),
+            "no-tip" => Some(Self::paper_no_tip()),
+            _ => None,
+        }
+    }
+
     /// Checks every field once, then the ranges that tie fields together (the model's
     /// physical limits, `crate::limits`) and the run's budgets of steps and samples;
     /// the error names the first bad field, its value and the valid range.

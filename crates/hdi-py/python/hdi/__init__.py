@@ -41,7 +41,7 @@ import numpy as np
 
 from ._errors import ConfigError, RunError, StudyError, UnknownKeyError
 from . import _native
-from ._native import Params, StudyRun, baseline, calibrated, fitted
+from ._native import Params, StudyRun, baseline, calibrated, fitted, no_tip
 
 if TYPE_CHECKING:
     import numpy.typing as npt
@@ -377,7 +377,7 @@ def study(
     threads : int, optional
         Worker threads (default: ``SLURM_CPUS_PER_TASK`` when set, else one per core).
         Results do not depend on it.
-    preset : "baseline", "calibrated" or "fitted"
+    preset : "baseline", "calibrated", "fitted" or "no-tip"
         The parameter set every run starts from (``--preset``).
     sets : mapping, optional
         Model parameters by dotted key for every run (``--set KEY=VALUE``); not a
@@ -418,6 +418,7 @@ __all__ = [
     "baseline",
     "calibrated",
     "fitted",
+    "no_tip",
     "read_study",
     "simulate",
     "study",

@@ -17,6 +17,7 @@ __all__ = [
     "baseline",
     "calibrated",
     "fitted",
+    "no_tip",
     "set_args",
     "simulate",
     "rust_wall_time",
@@ -110,6 +111,11 @@ def fitted() -> Params:
     """The calibration found by search (``--preset fitted``; docs/reproduction.md): a
     0.0841 mg slider 1.10 mm long with its pads moved, contact damping ratio 0.0184 of
     a fixed 0.386 mg, friction 0.366, a 35.2 N/m suspension."""
+
+def no_tip() -> Params:
+    """The best of the calibration search that cannot tip (``--preset no-tip``;
+    docs/reproduction.md): a 0.152 mg slider 1.11 mm long with its pads moved, contact
+    damping ratio 0.0184 of a fixed 0.188 mg, friction 0.068, a 12.5 N/m suspension."""
 
 def set_args(mapping: Optional[Mapping[str, _Value]]) -> List[str]:
     """The ``KEY=VALUE`` arguments of ``--set`` for a mapping of dotted keys."""
