@@ -291,10 +291,51 @@ impl Fft2 {
     }
 }
 
-/// The row pass forward of [`Fft2::filter_threaded`] on the calling thread
-/// and one more for each of `helpers`: the filler fills chunks of an even
-/// number of rows in order and sends each to whichever thread is free; once
-/// it has filled the last, the calling thread transforms chunks too.
+/// Starts `f` on a new thread of `scope`; false when the system refuses one (a
+/// process or cgroup thread limit), and then `f` is dropped unrun.
+pub(crate) fn spawn_helper<'scope, F>(scope: &'scope std::thread::Scope<'scope, '_>, f: F) -> bool
+where
+    F: FnOnce() + Send + 'scope,
+{
+    #[cfg(test)]
+    if REFUSE_THREADS.with(std::cell::Cell::get) {
+        return false;
+    }
+    std::thread::Builder::new().spawn_scoped(scope, f).is_ok()
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Set by a test on its thread: every [`spawn_helper`] it calls is refused, as
+    /// a system at its thread limit would.
+    pub(crate) static REFUSE_THREADS: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `work` on the calling thread with `own` and on one scoped thread for each
+/// of `helpers`, and returns when all have. Each `work` drains a shared queue, so a
+/// thread that the system refuses to start (a process or cgroup thread limit) is left
+/// out and the others do its share: no panic, and the same result, since every unit
+/// is the same computation whichever thread takes it.
+fn on_threads(own: &mut Buffers, helpers: &mut [Buffers], work: &(impl Fn(&mut Buffers) + Sync)) {
+    std::thread::scope(|scope| {
+        for buffers in helpers.iter_mut() {
+            // Refused: the queue's other takers do this thread's share.
+            spawn_helper(scope, move || work(buffers));
+        }
+        work(own);
+    });
+}
+
+/// The next item of a shared queue, if any (a panic elsewhere that poisoned the
+/// lock leaves the queue as it was).
+fn next<T>(queue: &Mutex<Vec<T>>) -> Option<T> {
+    queue.lock().unwrap_or_else(PoisonError::into_inner).pop()
+}
+
+/// The row pass forward of [`Fft2::filter_threaded`], on the calling thread and
+/// one more for each of `helpers`: the filler fills chunks of an even number of
+/// rows in order and sends each to whichever thread is free; once it has filled
+/// the last, the calling thread transforms chunks too.
 fn rows_forward_threaded(
     plans: &Plans,
     own: &mut Buffers,
@@ -319,7 +360,8 @@ fn rows_forward_threaded(
     std::thread::scope(|scope| {
         for buffers in helpers.iter_mut() {
             let take = &take;
-            scope.spawn(move || {
+            // Refused: the calling thread transforms this thread's chunks too.
+            spawn_helper(scope, move || {
                 while let Some(chunk) = take() {
                     rows_forward(plans, buffers, chunk, |_| {});
                 }
@@ -338,8 +380,9 @@ fn rows_forward_threaded(
 }
 
 /// The column pass of [`Fft2::filter_threaded`]: contiguous runs of whole
-/// blocks, one run a thread, each thread given its part of every row; the
-/// first takes the real columns too (packed indices 0 and, for even nx, 1).
+/// blocks, as many runs as threads, each with its part of every row (the first
+/// takes the real columns too: packed indices 0 and, for even nx, 1), taken from
+/// a queue by whichever thread is free.
 fn columns_threaded(
     plans: &Plans,
     own: &mut Buffers,
@@ -374,32 +417,18 @@ fn columns_threaded(
         }
         parts[threads - 1].push(rest);
     }
-    std::thread::scope(|scope| {
-        let mut work = parts.iter_mut().zip(runs).zip(&starts);
-        let ((own_rows, own_run), &own_start) = work.next().expect("threads ≥ 2");
-        for (((rows, run), &start), buffers) in work.zip(helpers.iter_mut()) {
-            scope.spawn(move || {
-                column_segment(plans, buffers, rows, start, run, true, &mut |kx, c| {
-                    op(kx, c);
-                });
+    let queue = Mutex::new(parts.into_iter().zip(runs).zip(starts).collect::<Vec<_>>());
+    on_threads(own, helpers, &|buffers: &mut Buffers| {
+        while let Some(((mut rows, run), start)) = next(&queue) {
+            column_segment(plans, buffers, &mut rows, start, run, true, &mut |kx, c| {
+                op(kx, c);
             });
         }
-        column_segment(
-            plans,
-            own,
-            own_rows,
-            own_start,
-            own_run,
-            true,
-            &mut |kx, c| {
-                op(kx, c);
-            },
-        );
     });
 }
 
 /// The row pass back of [`Fft2::filter_threaded`]: contiguous runs of row
-/// pairs, one run a thread.
+/// pairs, as many as threads, taken from a queue by whichever thread is free.
 fn rows_inverse_threaded(
     plans: &Plans,
     own: &mut Buffers,
@@ -420,13 +449,11 @@ fn rows_inverse_threaded(
         rest = tail;
         taken = end;
     }
-    std::thread::scope(|scope| {
-        let mut parts = parts.into_iter();
-        let own_part = parts.next().expect("threads ≥ 2");
-        for (part, buffers) in parts.zip(helpers.iter_mut()) {
-            scope.spawn(move || rows_inverse(plans, buffers, part));
+    let queue = Mutex::new(parts);
+    on_threads(own, helpers, &|buffers: &mut Buffers| {
+        while let Some(part) = next(&queue) {
+            rows_inverse(plans, buffers, part);
         }
-        rows_inverse(plans, own, own_part);
     });
 }
 
@@ -789,15 +816,18 @@ mod tests {
             Fft2::new(nx, ny).filter(&mut one, counter(), shift);
             for threads in [2, 3, 4, 7] {
                 let mut fft = Fft2::new(nx, ny);
-                // Twice in one workspace: the helpers' buffers are reused.
-                for _ in 0..2 {
+                // Twice in one workspace (the helpers' buffers are reused), then with
+                // every helper thread refused, as at a system's thread limit.
+                for refuse in [false, false, true] {
+                    REFUSE_THREADS.with(|r| r.set(refuse));
                     let mut many = vec![f64::NAN; nx * ny];
                     fft.filter_threaded(&mut many, threads, counter(), shift);
+                    REFUSE_THREADS.with(|r| r.set(false));
                     let same = one
                         .iter()
                         .zip(&many)
                         .all(|(a, b)| a.to_bits() == b.to_bits());
-                    assert!(same, "{nx}x{ny} on {threads} threads");
+                    assert!(same, "{nx}x{ny} on {threads} threads, refused {refuse}");
                 }
             }
         }

@@ -7,6 +7,7 @@ use rand_distr::{Distribution, StandardNormal};
 
 use std::fmt;
 use std::num::NonZeroUsize;
+use std::sync::{Mutex, PoisonError};
 
 use rustfft::num_complex::Complex;
 
@@ -355,16 +356,36 @@ impl MovingAverageWorkspace {
             self.filter = None;
         }
         let mut ran = false;
+        let mut fft = fft;
         if self.filter.is_none() {
             let amplitude = match beside {
-                Some(beside) => std::thread::scope(|scope| {
-                    let filter = scope.spawn(|| generator.amplitude(fft));
-                    beside();
+                Some(beside) => {
+                    // Whichever thread comes first builds the filter: the second if it
+                    // starts, else this one after `beside` (a system that refuses the
+                    // thread gets the same filter, later, and no panic).
+                    let plans = Mutex::new(Some(fft));
+                    let built = Mutex::new(None);
+                    let build = || {
+                        let taken = plans.lock().unwrap_or_else(PoisonError::into_inner).take();
+                        if let Some(f) = taken {
+                            let amplitude = generator.amplitude(f);
+                            *built.lock().unwrap_or_else(PoisonError::into_inner) =
+                                Some((amplitude, f));
+                        }
+                    };
+                    std::thread::scope(|scope| {
+                        crate::fft2::spawn_helper(scope, build);
+                        beside();
+                        build();
+                    });
                     ran = true;
-                    filter
-                        .join()
-                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
-                }),
+                    let (amplitude, f) = built
+                        .into_inner()
+                        .unwrap_or_else(PoisonError::into_inner)
+                        .expect("one of the two threads built the filter");
+                    fft = f;
+                    amplitude
+                }
                 None => generator.amplitude(fft),
             };
             self.filter = Some((*generator, amplitude));
@@ -633,14 +654,23 @@ mod tests {
             ..MovingAverage::default()
         };
         let one = g.generate(7).unwrap();
+        let bits = |s: &Surface| s.heights().iter().map(|h| h.to_bits()).collect::<Vec<_>>();
         for threads in [2, 3, 8] {
             let threads = NonZeroUsize::new(threads).unwrap();
             let mut workspace = MovingAverageWorkspace::new().with_threads(threads);
             let many = g.generate_with(7, &mut workspace).unwrap();
             assert_eq!(workspace.threads(), threads);
-            let bits = |s: &Surface| s.heights().iter().map(|h| h.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&one), bits(&many), "{threads} threads");
+            // The filter kept: the noise is drawn ahead of the helpers.
+            let again = g.generate_with(7, &mut workspace).unwrap();
+            assert_eq!(bits(&one), bits(&again), "{threads} threads, filter kept");
         }
+        // A system that refuses every helper thread: the calling thread does it all.
+        crate::fft2::REFUSE_THREADS.with(|r| r.set(true));
+        let two = NonZeroUsize::new(2).unwrap();
+        let refused = g.generate_with(7, &mut MovingAverageWorkspace::new().with_threads(two));
+        crate::fft2::REFUSE_THREADS.with(|r| r.set(false));
+        assert_eq!(bits(&one), bits(&refused.unwrap()), "every thread refused");
     }
 
     #[test]
