@@ -187,7 +187,8 @@ pub fn study(
 
 /// Why [`execute`] did not finish.
 enum Interrupt {
-    /// A signal handler raised (`KeyboardInterrupt`).
+    /// A signal handler raised (`KeyboardInterrupt`), or the study's thread could not
+    /// be started: the exception to raise.
     Signal(PyErr),
     /// The study failed.
     Failed(Failure),
@@ -222,13 +223,21 @@ fn execute(
     let (done_tx, done_rx) = mpsc::channel::<()>();
     let mut signal_error = None;
     let result = std::thread::scope(|scope| {
-        let worker = scope.spawn(|| {
-            let r = s.run(&mut sink, |spec| {
-                simulate_run(&cfg.params, spec, &responses, &stop)
-            });
-            let _ = done_tx.send(());
-            r
-        });
+        // A system at its thread limit refuses the worker: an exception, not a panic.
+        let worker = std::thread::Builder::new()
+            .spawn_scoped(scope, || {
+                let r = s.run(&mut sink, |spec| {
+                    simulate_run(&cfg.params, spec, &responses, &stop)
+                });
+                let _ = done_tx.send(());
+                r
+            })
+            .map_err(|e| {
+                Interrupt::Signal(err(
+                    Kind::Study,
+                    format!("cannot start the study's thread: {e}"),
+                ))
+            })?;
         loop {
             match done_rx.recv_timeout(SIGNAL_PERIOD) {
                 Ok(()) | Err(mpsc::RecvTimeoutError::Disconnected) => break,
@@ -243,10 +252,10 @@ fn execute(
                 }
             }
         }
-        worker
+        Ok(worker
             .join()
-            .unwrap_or_else(|payload| std::panic::resume_unwind(payload))
-    });
+            .unwrap_or_else(|payload| std::panic::resume_unwind(payload)))
+    })?;
     if let Some(e) = signal_error {
         return Err(Interrupt::Signal(e));
     }
