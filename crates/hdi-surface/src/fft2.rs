@@ -44,7 +44,9 @@
 //! across units, so the field is the same, bit for bit, on any number of
 //! threads. Only the row filler stays on the calling thread, in row order
 //! (a random stream has one order); the other threads transform the rows it
-//! has filled while it fills the next ones.
+//! has filled while it fills the next ones. Every pass is a queue of its
+//! units that the started threads drain, the calling one among them, so a
+//! thread that the system refuses to start is simply left out.
 
 use std::ops::Range;
 use std::sync::{Arc, Mutex, PoisonError, mpsc};
