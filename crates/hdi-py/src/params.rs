@@ -211,35 +211,9 @@ fn apply(params: &Params, items: &[(String, Bound<'_, PyAny>)]) -> PyResult<Para
             None => unset.push(key.trim().to_owned()),
         }
     }
-    if !unset.is_empty() {
-        let mut table = table_of(&base)?;
-        for key in &unset {
-            let optional = key
-                .split_once('.')
-                .and_then(|(s, n)| find_key(s, n))
-                .map(|k| k.optional);
-            match optional {
-                None => return Err(unknown_key(&base, key)),
-                Some(false) => {
-                    return Err(err(
-                        Kind::Config,
-                        format!(
-                            "{key}: None unsets an optional key (whose value is then derived); \
-                             {key} is not one: give it a value"
-                        ),
-                    ));
-                }
-                Some(true) => {
-                    let (section, name) = key.split_once('.').unwrap_or((key, ""));
-                    if let Some(t) = table.get_mut(section).and_then(toml::Value::as_table_mut) {
-                        t.remove(name);
-                    }
-                }
-            }
-        }
-        base = toml::Value::Table(table)
-            .try_into::<Params>()
-            .map_err(|e| err(Kind::Config, e.to_string()))?;
+    for key in &unset {
+        // None unsets an optional key; the library names a key that is not one.
+        base = config::unset(&base, key).map_err(|e| config_err(&e, &[]))?;
     }
     let mut out = load_over(&base, None, &sets, &[]).map_err(|e| config_err(&e, &sets))?;
     if let Some(s) = seed {

@@ -306,6 +306,58 @@ fn known_path(key: &str, origin: Option<&Origin>) -> Result<Vec<Step>, ConfigErr
     Ok(path)
 }
 
+/// `params` with the optional `key` left unset (`slider.inertia_pitch`,
+/// `contact.damping_mass`, …): its value is then derived, as the key's comment says.
+/// The key is read by the parser of `--set`; the result is validated as
+/// [`load_over`]'s is.
+///
+/// ```
+/// use hdi_slider::{Params, config};
+/// let fitted = Params::paper_fitted();
+/// assert!(fitted.contact.damping_mass.is_some());
+/// let derived = config::unset(&fitted, "contact.damping_mass")?;
+/// assert_eq!(derived.contact.damping_mass, None);
+/// let e = config::unset(&fitted, "slider.mass").unwrap_err().to_string();
+/// assert!(e.starts_with("slider.mass: only an optional key can be unset"), "{e}");
+/// # Ok::<(), config::ConfigError>(())
+/// ```
+///
+/// # Errors
+/// [`ConfigError::UnknownKey`] as [`get`] gives it, [`ConfigError::BadValue`] for a key
+/// that is not optional (a value inside one, such as `slider.pads[0].x`, included), and
+/// [`ConfigError::Invalid`] for a set that the model then refuses.
+pub fn unset(params: &Params, key: &str) -> Result<Params, ConfigError> {
+    let key = key.trim();
+    let path = known_path(key, None)?;
+    let bad = |message: String| ConfigError::BadValue {
+        key: key.to_owned(),
+        origin: None,
+        message,
+    };
+    let (Some(Step::Key(section)), Some(Step::Key(name)), 2) =
+        (path.first(), path.get(1), path.len())
+    else {
+        return Err(bad(
+            "only an optional key can be unset, not a value inside one".to_owned(),
+        ));
+    };
+    if !keys::find(section, name).is_some_and(|k| k.optional) {
+        return Err(bad(format!(
+            "only an optional key can be unset (its value is then derived), and {key} is \
+             not one: give it a value"
+        )));
+    }
+    let mut table = table_of(params);
+    if let Some(t) = table.get_mut(section).and_then(toml::Value::as_table_mut) {
+        t.remove(name);
+    }
+    let unset = toml::Value::Table(table)
+        .try_into::<Params>()
+        .map_err(|e| bad(message(e.message())))?;
+    unset.validate().map_err(|e| invalid(e, &[]))?;
+    Ok(unset)
+}
+
 /// Checks that `path` starts with a section and a key of [`keys::keys`].
 fn check_known(path: &[Step], dotted: &str, origin: Option<&Origin>) -> Result<(), ConfigError> {
     let unknown = |valid: String| ConfigError::UnknownKey {

@@ -6,7 +6,8 @@
 //!   the config), and whether it may be left unset.
 //! - [`load`], [`load_over`]: a parameter set from a config file and `KEY=VALUE`
 //!   overrides, validated; [`sets_between`] the overrides that turn one set into another;
-//!   [`get`] the value at one dotted key, read by the same parser.
+//!   [`get`] the value at one dotted key, read by the same parser, and [`unset`] an
+//!   optional key left unset.
 //! - [`params_toml`]: a parameter set as a commented config file that reads back to it.
 //! - [`ConfigError`], [`Origin`]: what is wrong and where it was given, on one line.
 //!
@@ -31,5 +32,5 @@ mod print;
 
 pub use error::{ConfigError, Origin};
 pub use keys::{Key, SECTIONS, keys};
-pub use load::{get, load, load_except, load_over, sets_between};
+pub use load::{get, load, load_except, load_over, sets_between, unset};
 pub use print::{format_float, format_value, params_toml};
