@@ -906,7 +906,7 @@ fn study_cases() -> Vec<Case> {
 }
 
 #[test]
-#[ignore = "run by .ci/run's fuzz step (cargo test --release -p hdi-cli --test fuzz -- --ignored)"]
+#[ignore = "run by .ci/run's fuzz step (cargo test --release --workspace --test fuzz -- --ignored)"]
 fn hostile_input_exits_0_or_2_in_time_with_one_line_and_no_partial_output() {
     let mut cases = key_cases();
     cases.extend(config_cases());
