@@ -11,10 +11,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 
 use hdi::config::{self, ConfigError};
-use hdi::slider::{Params, Simulation};
+use hdi::slider::Params;
 use hdi::study::{
     ArgNames, Factor, Manifest, RunRecord, RunResponse, RunSpec, Shard, Sink, StudyConfig,
-    StudyConfigError, StudyDir, StudyError, paper_responses, run_params, slider_study,
+    StudyConfigError, StudyDir, StudyError, paper_responses, slider_study, study_simulation,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -94,7 +94,8 @@ impl<S: Sink> Sink for Stoppable<'_, S> {
     }
 }
 
-/// One run of a study, as `hdi::study::simulate_run`, stopped when `stop` is set.
+/// One run of a study, as `hdi::study::simulate_run` (the same simulation, from
+/// `study_simulation`), stopped when `stop` is set.
 fn simulate_run(
     params: &Params,
     spec: &RunSpec,
@@ -104,7 +105,7 @@ fn simulate_run(
     if stop.load(Ordering::Relaxed) {
         return Err("interrupted".to_owned());
     }
-    let sim = Simulation::new(run_params(params, spec)).map_err(|e| e.to_string())?;
+    let sim = study_simulation(params, spec).map_err(|e| e.to_string())?;
     let mut watch = Watch::new(stop, false);
     match run_watched(&sim, &mut watch) {
         Ok(Ok(run)) => Ok(responses.iter().map(|r| (r.of)(&run)).collect()),

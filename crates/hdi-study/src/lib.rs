@@ -146,7 +146,7 @@ pub use sink::{FolderLock, LOCK_FILE, MemorySink, Sink, StudyDir};
 pub use slider::{
     RunResponse, baseline_of, factor_key, factor_value, fingerprint, paper_responses,
     passing_ratio, record_params, run_params, set_factor, share_surface, simulate_run,
-    slider_study,
+    slider_study, study_simulation,
 };
 #[cfg(feature = "plot")]
 pub use study_files::{ANALYSIS_MIN_RUNS, REGRESSION_FILES, StudyFiles, write_study_files};

@@ -2,7 +2,9 @@
 //! [`hdi_slider::Params`], its seed on the surface, the run's responses, and the
 //! study's identity (the full parameters of every run).
 
-use hdi_slider::{MovingAverageWorkspace, Params, Regime, Run, Simulation, regime_index};
+use hdi_slider::{
+    MovingAverageWorkspace, Params, Regime, Run, Simulation, SliderError, regime_index,
+};
 
 use crate::design::RunSpec;
 use crate::error::StudyError;
@@ -138,19 +140,32 @@ pub fn paper_responses() -> Vec<RunResponse> {
     ]
 }
 
-/// Runs one simulation of a study: builds the run's disk, integrates without keeping a
-/// trajectory ([`Simulation::keep_trajectory`]: a study records scalars, and the
-/// trajectory of a baseline run is 10 MB), and evaluates `responses` on the run, whose
-/// [`Run::trajectory`](hdi_slider::Run::trajectory) is therefore empty. The summary, the
-/// regime changes and the work are those of a run that keeps it, bit for bit.
+/// The simulation of one run of a study: the run's parameters
+/// ([`run_params`]), its disk generated afresh on the calling thread alone, and no
+/// trajectory kept ([`Simulation::keep_trajectory`]: a study records scalars, and the
+/// trajectory of a baseline run is 10 MB). A caller that runs it its own way (with an
+/// observer that can stop it, as the Python package does) gets the same runs as
+/// [`simulate_run`].
 ///
-/// Each disk is generated afresh, on the calling thread alone: the study's threads are
-/// its parallelism ([`Simulation::new`] would generate on every core from each of them,
-/// the same bits on more threads than cores). A generation workspace kept by each
-/// worker thread ([`Simulation::new_with`]) was tried on Table I and left out: its runs differ in
+/// One thread for the disk: the study's threads are its parallelism
+/// ([`Simulation::new`] would generate on every core from each of them, the same bits
+/// on more threads than cores). A generation workspace kept by each worker thread
+/// ([`Simulation::new_with`]) was tried on Table I and left out: its runs differ in
 /// grid shape and filter (V and λ* vary), so it saved no time (161 s of CPU either
 /// way), and what it kept between runs raised the study's peak memory from 197 to
 /// 300 MB (`docs/performance.md`).
+///
+/// # Errors
+/// The slider's error for parameters it refuses or a disk it cannot build.
+pub fn study_simulation(params: &Params, spec: &RunSpec) -> Result<Simulation, SliderError> {
+    let sim = Simulation::new_with(run_params(params, spec), &mut MovingAverageWorkspace::new())?;
+    Ok(sim.keep_trajectory(false))
+}
+
+/// Runs one simulation of a study ([`study_simulation`]) and evaluates `responses` on
+/// the run, whose [`Run::trajectory`](hdi_slider::Run::trajectory) is therefore empty.
+/// The summary, the regime changes and the work are those of a run that keeps it, bit
+/// for bit.
 ///
 /// # Errors
 /// The slider's error, as text (a study records it with the run).
@@ -159,12 +174,8 @@ pub fn simulate_run(
     spec: &RunSpec,
     responses: &[RunResponse],
 ) -> Result<Vec<f64>, String> {
-    let sim = Simulation::new_with(run_params(params, spec), &mut MovingAverageWorkspace::new())
-        .map_err(|e| e.to_string())?;
-    let run = sim
-        .keep_trajectory(false)
-        .run()
-        .map_err(|e| e.to_string())?;
+    let sim = study_simulation(params, spec).map_err(|e| e.to_string())?;
+    let run = sim.run().map_err(|e| e.to_string())?;
     Ok(responses.iter().map(|r| (r.of)(&run)).collect())
 }
 
