@@ -58,13 +58,6 @@ fn tomlable(params: &Params) -> Params {
     p
 }
 
-/// The key `section.name` of `hdi params`, if it exists.
-fn find_key(section: &str, name: &str) -> Option<&'static config::Key> {
-    config::keys()
-        .iter()
-        .find(|k| k.section == section && k.name == name)
-}
-
 /// The command line's error for an unknown `key`: the message of the key parser that
 /// `--set` and `hdi::config::get` share.
 fn unknown_key(params: &Params, key: &str) -> PyErr {
@@ -331,7 +324,7 @@ impl PyParams {
     #[staticmethod]
     fn describe(key: &str) -> PyResult<String> {
         key.split_once('.')
-            .and_then(|(s, n)| find_key(s, n))
+            .and_then(|(s, n)| config::find(s, n))
             .map(|k| k.doc.clone())
             .ok_or_else(|| unknown_key(&Params::paper_baseline(), key))
     }

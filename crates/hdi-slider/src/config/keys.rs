@@ -122,8 +122,15 @@ pub fn keys() -> &'static [Key] {
     &KEYS
 }
 
-/// The key `section.name`, if it exists.
-pub(crate) fn find(section: &str, name: &str) -> Option<&'static Key> {
+/// The key `section.name` of [`keys`], if it exists.
+///
+/// ```
+/// use hdi_slider::config;
+/// assert!(config::find("slider", "inertia_pitch").is_some_and(|k| k.optional));
+/// assert!(config::find("slider", "mas").is_none());
+/// ```
+#[must_use]
+pub fn find(section: &str, name: &str) -> Option<&'static Key> {
     keys()
         .iter()
         .find(|k| k.section == section && k.name == name)

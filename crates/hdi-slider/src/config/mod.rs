@@ -3,7 +3,7 @@
 //! TOML that lists every key.
 //!
 //! - [`keys`]: every key, its comment (the field's doc: one text for the API docs and
-//!   the config), and whether it may be left unset.
+//!   the config), and whether it may be left unset; [`find`] one of them.
 //! - [`load`], [`load_over`]: a parameter set from a config file and `KEY=VALUE`
 //!   overrides, validated; [`sets_between`] the overrides that turn one set into another;
 //!   [`get`] the value at one dotted key, read by the same parser, and [`unset`] an
@@ -31,6 +31,6 @@ mod load;
 mod print;
 
 pub use error::{ConfigError, Origin};
-pub use keys::{Key, SECTIONS, keys};
+pub use keys::{Key, SECTIONS, find, keys};
 pub use load::{get, load, load_except, load_over, sets_between, unset};
 pub use print::{format_float, format_value, params_toml};
