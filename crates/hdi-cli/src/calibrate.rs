@@ -29,13 +29,12 @@ use clap::Args;
 use hdi::config::{self, ConfigError, format_float};
 use hdi::slider::Params;
 use hdi::study::{
-    Candidate, Design, Dim, Factor, Filter, Score, Search, StudyDir, StudyError, TableOne, best_of,
-    paper_responses, simulate_run, slider_study,
+    Candidate, Design, Dim, Factor, Filter, OutputSet, Score, Search, StudyDir, StudyError,
+    TableOne, best_of, paper_responses, simulate_run, slider_study,
 };
 
 use crate::cli::Preset;
 use crate::error::CliError;
-use hdi::study::OutputSet;
 
 /// Arguments of `hdi calibrate`.
 #[derive(Debug, Clone, Args)]

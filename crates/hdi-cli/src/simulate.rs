@@ -4,12 +4,12 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use hdi::slider::{MemoryBudget, Params, Run, RunReport, Simulation, run_memory};
+use hdi::study::OutputSet;
 
 use crate::error::CliError;
 use crate::plot::trajectory_svg;
 use crate::progress::Progress;
 use crate::trajectory::write_csv;
-use hdi::study::OutputSet;
 
 /// What to change when a run does not fit in memory.
 const MEMORY_HINT: &str = "shorten solver.duration or lower disk.velocity (the disk grid), \

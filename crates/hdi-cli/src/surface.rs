@@ -6,10 +6,10 @@ use hdi::slider::{
     DiskStats, MemoryBudget, Params, SurfaceKind, disk_grid, disk_stats, report_lags,
     surface_memory, target_acf,
 };
+use hdi::study::OutputSet;
 
 use crate::error::CliError;
 use crate::plot::{SurfacePlot, surface_svg};
-use hdi::study::OutputSet;
 
 /// What to change when a surface does not fit in memory.
 const MEMORY_HINT: &str = "give a smaller surface.nx and surface.ny, shorten \
